@@ -106,7 +106,12 @@ fn exact_book_entries_equal_cold_solves() {
     let grid = TableGrid::thesis(2, 2);
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("book.rsct");
-    let book = ExactBook::new(grids(), ExactParams::default(), &grid, 0.28);
+    // a tight tolerance, so the comparison tests the warm starts and the mirror, not the tolerance
+    let tight = ExactParams {
+        tol: 1e-9,
+        ..Default::default()
+    };
+    let book = ExactBook::new(grids(), tight, &grid, 0.28);
     let f = |p: &NormalisedPoint| book.entry(p);
     let table = build_table(
         &grids().generator_name(),
@@ -137,7 +142,10 @@ fn exact_book_entries_equal_cold_solves() {
                         nu: 0.28,
                     };
                     let m = grids().elements(&p, u);
-                    let solver = ExactSolver::new(ExactParams::square(m));
+                    let solver = ExactSolver::new(ExactParams {
+                        tol: 1e-9,
+                        ..ExactParams::square(m)
+                    });
                     let cold = normalised_from_model(&solver)(&p);
                     let idx = grid.index([ia, ix, ie, ip]);
                     for k in 0..3 {

@@ -15,7 +15,8 @@
 //! Linear systems: up to `dense_limit` unknowns by dense LU of the reduced system (a slipping
 //! element keeps only its angular unknown); above, by GMRES with FFT products of C, an
 //! inexact-Newton tolerance and a block-Jacobi preconditioner over grid lines in the rolling
-//! direction (measured: 7–25 GMRES iterations per Newton step at 40 × 40 in partial slip).
+//! direction, or across it on slender ellipses (measured: 7–25 GMRES iterations per Newton step
+//! at 40 × 40 in partial slip).
 
 use super::convolution::Convolver;
 use super::gmres::gmres;
@@ -24,6 +25,11 @@ use super::small_lu::SmallLu;
 use super::tangential::RollingOperator;
 use crate::error::{Error, Result};
 use faer::linalg::solvers::Solve;
+
+/// Element aspect dx/dy above which the preconditioner's line blocks run across the rolling
+/// direction. Measured on book chunks at ξ* = 0.44 (40 × 40, wall time, loaded machine): a/b = 7.7
+/// 17.8 → 21.7 s (worse), 21.5: 27.6 → 25.6 s, 167: 40.5 → 28.3 s, 1292: 48.1 → 29.6 s.
+const ACROSS_ASPECT: f64 = 15.0;
 
 /// Outcome of the Newton iteration (the tractions are left at the last iterate).
 pub(super) struct NewtonOutcome {
@@ -302,30 +308,35 @@ fn krylov_step(
             project(z, bound[m]).1
         })
         .collect();
-    // Line blocks: contact elements are sorted by flat index, so each grid line is contiguous.
-    let mut lines: Vec<(usize, usize)> = Vec::new();
-    for (a, &m) in contact.iter().enumerate() {
-        match lines.last_mut() {
-            Some((start, end)) if contact[*start] / grid.mx == m / grid.mx => *end = a + 1,
-            _ => lines.push((a, a + 1)),
+    // Line blocks: grid lines in the rolling direction, or across it on slender ellipses
+    // (a/b ≳ 15: elements much longer in x than in y, so lateral neighbours couple most).
+    let across = grid.dx > ACROSS_ASPECT * grid.dy;
+    let key = |m: usize| if across { m % grid.mx } else { m / grid.mx };
+    let mut lines: Vec<Vec<usize>> = Vec::new();
+    {
+        let mut by: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+        for (a, &m) in contact.iter().enumerate() {
+            by.entry(key(m)).or_default().push(a);
         }
+        lines.extend(by.into_values());
     }
     let factors: Vec<SmallLu> = lines
         .iter()
-        .map(|&(start, end)| {
+        .map(|line| {
             // J on the line, filled per element pair (a, b): rows of a, columns of b.
-            let size = 2 * (end - start);
+            let size = 2 * line.len();
             let mut mat = vec![0.0; size * size];
-            for a in start..end {
+            for (ra, &a) in line.iter().enumerate() {
                 let d = &dp[a];
-                for b in start..end {
+                for (rb, &b) in line.iter().enumerate() {
                     let dk = (contact[a] % grid.mx) as i64 - (contact[b] % grid.mx) as i64;
+                    let dl = (contact[a] / grid.mx) as i64 - (contact[b] / grid.mx) as i64;
                     let c = [
-                        [k.xx.at(dk, 0), k.xy.at(dk, 0)],
-                        [k.xy.at(dk, 0), k.yy.at(dk, 0)],
+                        [k.xx.at(dk, dl), k.xy.at(dk, dl)],
+                        [k.xy.at(dk, dl), k.yy.at(dk, dl)],
                     ];
                     for p in 0..2 {
-                        let row = (2 * (a - start) + p) * size + 2 * (b - start);
+                        let row = (2 * ra + p) * size + 2 * rb;
                         for q in 0..2 {
                             let mut v = r[0] * (d[p][0] * c[0][q] + d[p][1] * c[1][q]);
                             if a == b {
@@ -351,8 +362,17 @@ fn krylov_step(
         }
     };
     let precondition = |v: &[f64], out: &mut [f64]| {
-        for (&(start, end), lu) in lines.iter().zip(&factors) {
-            lu.solve(&v[2 * start..2 * end], &mut out[2 * start..2 * end]);
+        let mut buf_in = Vec::new();
+        let mut buf_out = Vec::new();
+        for (line, lu) in lines.iter().zip(&factors) {
+            buf_in.clear();
+            buf_in.extend(line.iter().flat_map(|&a| [v[2 * a], v[2 * a + 1]]));
+            buf_out.resize(buf_in.len(), 0.0);
+            lu.solve(&buf_in, &mut buf_out);
+            for (r, &a) in line.iter().enumerate() {
+                out[2 * a] = buf_out[2 * r];
+                out[2 * a + 1] = buf_out[2 * r + 1];
+            }
         }
     };
     let rhs: Vec<f64> = f.iter().map(|v| -v).collect();

@@ -23,7 +23,8 @@ pub struct ExactParams {
     /// the grid search adds up to 0.1 to match the discrete contact area to π a b; default 0.02.
     pub margin: f64,
     /// Tangential convergence: largest residual of the Coulomb law |τ − P(τ − R s)| relative to
-    /// max(μp) [-]; default 1e-9.
+    /// max(μp) [-]; default 1e-6 (forces within 4e-7 μF_n of a 1e-9 solve, measured on
+    /// book chunks; the book builds ≈ 15 % faster).
     pub tol: f64,
     /// Maximum semi-smooth Newton iterations [-] (the transient fall-back gets 100× as many
     /// Gauss–Seidel sweeps); default 200.
@@ -48,7 +49,7 @@ impl Default for ExactParams {
             grid_x: 40,
             grid_y: 40,
             margin: 0.02,
-            tol: 1e-9,
+            tol: 1e-6,
             max_sweeps: 200,
             method: TangentialMethod::Newton,
             dense_limit: 1000,

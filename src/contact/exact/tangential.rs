@@ -252,8 +252,9 @@ pub fn solve_tangential(
         }
     }
     let residual = if gmax > 0.0 { residual / gmax } else { 0.0 };
-    // Never a silent wrong answer: the law must hold to well within the force tolerances.
-    if !(residual <= tol.max(1e-6)) {
+    // Never a silent wrong answer: the law must hold to well within the force tolerances (the
+    // element law's diagonal differs from Newton's scalar R, hence the margin over `tol`).
+    if !(residual <= (10.0 * tol).max(1e-6)) {
         return Err(Error::numerical(
             f64::NAN,
             "exact tangential solver",

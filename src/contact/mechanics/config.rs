@@ -11,8 +11,8 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CreepConfig {
-    /// Creep model: `linear`, `polach`, `fastsim`, `table` (default `table` when `table` is set,
-    /// otherwise `polach`).
+    /// Creep model: `linear`, `polach`, `fastsim`, `table`, `exact` (default `table`: the shipped
+    /// exact book of tables, thesis §4.5.3.3; outside the table's range it falls back to Polach).
     pub model: String,
     /// Coulomb friction coefficient μ [-] (default 0.3).
     pub mu: f64,
@@ -20,9 +20,10 @@ pub struct CreepConfig {
     pub g_pa: f64,
     /// Poisson's ratio ν [-] (default 0.28, steel).
     pub nu: f64,
-    /// Creep-force table file for model `table` (built with `railsafe creep-table build`; no
-    /// default). A relative path is taken from the working directory or, when not found there,
-    /// from the railsafe source tree (where the shipped book `data/creep/exact-book.rsct` lives).
+    /// Creep-force table file for model `table` (built with `railsafe creep-table build`; default
+    /// `data/creep/exact-book.rsct`, the shipped exact book). A relative path is taken from the
+    /// working directory or, when not found there, from the railsafe source tree; the shipped
+    /// book is also compiled into the binary.
     pub table: Option<PathBuf>,
     /// FASTSIM grid and traction bound (default 10 × 10 parabolic).
     pub fastsim: FastsimOptions,
@@ -33,11 +34,11 @@ pub struct CreepConfig {
 impl Default for CreepConfig {
     fn default() -> Self {
         CreepConfig {
-            model: "polach".into(),
+            model: "table".into(),
             mu: 0.3,
             g_pa: 82e9,
             nu: 0.28,
-            table: None,
+            table: Some(PathBuf::from(super::table::SHIPPED_BOOK)),
             fastsim: FastsimOptions::default(),
             v_reg_m_s: super::creepage::DEFAULT_V_REG,
         }
@@ -138,7 +139,10 @@ mod tests {
         assert_eq!(c.fastsim.nx, 20);
         c.validate("s.toml").unwrap();
         assert!(toml::from_str::<CreepConfig>("modle = \"x\"").is_err());
+        // `model = "table"` alone takes the shipped book; a table model without a file is refused
         let c: CreepConfig = toml::from_str("model = \"table\"").unwrap();
+        c.validate("s.toml").unwrap();
+        let c = CreepConfig { table: None, ..c };
         assert!(c.validate("s.toml").is_err());
         let c: CreepConfig = toml::from_str("nu = 0.7").unwrap();
         let e = c.validate("s.toml").unwrap_err().to_string();

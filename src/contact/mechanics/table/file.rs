@@ -159,6 +159,11 @@ pub fn write_table(path: &Path, h: &TableHeader, values: &[f64]) -> Result<()> {
 pub fn read_table(path: &Path) -> Result<(TableHeader, Vec<f64>)> {
     // A missing or unreadable table is a user input problem (a path given on the CLI / in a scenario).
     let bytes = std::fs::read(path).map_err(|e| Error::input(path.display().to_string(), "", format!("cannot read the creep table ({e}); expected a file written by `railsafe creep-table build`")))?;
+    parse_table(&bytes, path)
+}
+
+/// Parse the bytes of a finished table file; `path` names it in error messages.
+pub fn parse_table(bytes: &[u8], path: &Path) -> Result<(TableHeader, Vec<f64>)> {
     let (h, off) = read_header(&mut &bytes[..], TABLE_MAGIC, path)?;
     let n = h.grid.entries() * 3;
     let data = &bytes[off as usize..];

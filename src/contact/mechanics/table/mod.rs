@@ -26,6 +26,14 @@
 pub mod build;
 pub mod file;
 pub mod grid;
+
+/// Path of the shipped exact book of tables (Kalker's exact theory, 40 × 40, ν = 0.28; built with
+/// `railsafe creep-table build --method exact`), relative to the source tree: the default creep
+/// model of every scenario (issue 6).
+pub const SHIPPED_BOOK: &str = "data/creep/exact-book.rsct";
+
+/// The shipped book's bytes, compiled in so that the default scenario runs wherever the binary is.
+static SHIPPED_BOOK_BYTES: &[u8] = include_bytes!("../../../../data/creep/exact-book.rsct");
 mod stencil;
 
 use crate::contact::creep_model::{CreepForces, CreepInput, CreepModel};
@@ -94,9 +102,15 @@ impl CreepTable {
         &self.coeffs
     }
 
-    /// Read a table file.
+    /// Read a table file. The shipped book ([`SHIPPED_BOOK`]) is also compiled into the binary:
+    /// when that path is not found (a binary installed away from the source tree) the embedded
+    /// copy is used.
     pub fn load(path: &Path) -> Result<Self> {
-        let (h, v) = file::read_table(path)?;
+        let (h, v) = if path == Path::new(SHIPPED_BOOK) && !path.exists() {
+            file::parse_table(SHIPPED_BOOK_BYTES, path)?
+        } else {
+            file::read_table(path)?
+        };
         CreepTable::new(h, v)
     }
 
