@@ -45,7 +45,7 @@ pub const CASES: &[Case] = &[
     },
     Case {
         name: "convergence",
-        summary: "short viaduct, one car, 350 km/h: peak contact forces at Δt and Δt/2 within 3 %",
+        summary: "default scenario, one car, 350 km/h, no earthquake: peak contact forces at Δt and Δt/2 within 3 %",
         run: |_| Ok(super::cases::convergence::convergence()?.into()),
     },
     Case {

@@ -1,15 +1,18 @@
-//! Case 6 (issue 10): convergence in the time step. The short viaduct (3 spans of the default
-//! viaduct, one car, regular-operation irregularities, no earthquake) at 350 km/h with Δt and Δt/2:
-//! the peak contact forces while the train is on the bridge (max Q, min Q, max |Y| over all wheels)
-//! change by less than 3 % (issue 10; the issue asks for the default scenario, this uses its first
-//! three spans and one car to keep the case short).
+//! Case 6 (issue 10): convergence in the time step. The default scenario (30 spans, regular-
+//! operation irregularities, no earthquake, exact book of tables) with one car (the study's car
+//! count) at 350 km/h, run with Δt and Δt/2: the peak contact forces while the train is on the
+//! bridge (max Q, min Q, max |Y| over all wheels) change by less than 3 % (issue 10).
 //!
-//! Known failure (min Q −4.2 % at Δt = 0.004 s): the minimum is the unloading of wheel 3L just
-//! past the deck joint at x = 42 m (the rail's kink over the simply supported span ends; it is
-//! there without irregularities too: 31.17 kN at Δt vs 31.73 kN at Δt/8). Min Q over Δt, Δt/2,
-//! Δt/4, Δt/8: 27.76, 28.97, 28.88, 28.87 kN, a clean high-order convergence of a sharp event
-//! that Δt = 0.004 s (8 steps per 3 m wavelength, §6.7.1) resolves only to ≈ 4 %; Newmark
-//! (α = 0) gives 28.04 kN. Newton tolerance and contact tangent do not change it (≤ 1 N).
+//! Known failure, min Q. Measured (Δt, Δt/2, Δt/4): max Q 75.74, 76.06, 75.62 kN (0.4 %);
+//! max |Y| 4.198, 4.160, 4.163 kN (0.9 %); min Q 19.37, 20.82, 20.92 kN (−7.0 %). On the first
+//! three spans alone: min Q 27.78, 28.99, 28.90, 28.88 kN (Δt/8; −4.2 %), max |Y| 3.44, 3.32, 3.34,
+//! 3.34 kN (3.5 %), the same with Polach (27.76 … 28.87 kN; 3.40, 3.28 kN). The minimum is a wheel
+//! unloading just past a deck joint, where the rail kinks over the simply supported span ends (it
+//! is there without irregularities too: 31.17 kN at Δt vs 31.73 kN at Δt/8). The errors fall
+//! ≈ 10× per halving: clean convergence of a sharp, high-frequency event (wheel–track bounce,
+//! tens of Hz) that Δt = 0.004 s (chosen in §6.7.1 for 8 steps per 3 m wavelength at 350 km/h)
+//! resolves only to ≈ 4–7 %. Newton tolerance, contact tangent and irregularity sampling change
+//! it by ≤ 1 N; Newmark (α = 0) gives 28.04 kN on three spans. Not loosened.
 
 use crate::dynamics::direct::{simulate_full, DirectRun};
 use crate::dynamics::history::RunOptions;
@@ -56,10 +59,9 @@ pub fn convergence_of(scenario: &Scenario, speed_kmh: f64) -> Result<Vec<Validat
         .collect())
 }
 
-/// The records of case 6 (short viaduct, 350 km/h).
+/// The records of case 6 (default viaduct, one car, 350 km/h).
 pub fn convergence() -> Result<Vec<ValidationRecord>> {
     let mut s = Scenario::builtin();
-    s.structure.viaduct.spans = 3;
     s.train.cars = 1;
     s.excitation.seismic.enabled = false;
     convergence_of(&s, 350.0)
