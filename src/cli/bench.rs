@@ -1,5 +1,6 @@
 //! `railsafe bench`: headless benchmarks, one subcommand each (`kernels`: ensemble kernels;
-//! `step`: one passage of the direct method, [`super::bench_step`]).
+//! `step`: one passage of the direct method, [`super::bench_step`]; `lockstep`: the lockstep
+//! ensemble engine against independent runs, [`super::bench_lockstep`]).
 use crate::ensemble::kernel_bench::{bench_kernels, KernelBenchRecord};
 use crate::ensemble::{CpuBackend, KernelBackend};
 use crate::error::{Error, Result};
@@ -19,6 +20,8 @@ pub enum BenchCommand {
     Kernels(KernelsArgs),
     /// Real-time factor and per-stage time of one passage by the direct method (one car by default).
     Step(super::bench_step::StepArgs),
+    /// Throughput of K realisations in lockstep against independent runs (issue 8).
+    Lockstep(super::bench_lockstep::LockstepArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -46,6 +49,7 @@ pub fn run(a: Args) -> Result<()> {
     match a.command {
         BenchCommand::Kernels(k) => kernels(k),
         BenchCommand::Step(s) => super::bench_step::run(s),
+        BenchCommand::Lockstep(l) => super::bench_lockstep::run(l),
     }
 }
 

@@ -14,6 +14,16 @@ use std::path::PathBuf;
     after_help = "Example:\n  railsafe bench step --cars 1 --speed-kmh 350\n  railsafe bench step --spans 3 --json out/bench_step.json"
 )]
 pub struct StepArgs {
+    #[command(flatten)]
+    pub passage: PassageArgs,
+    /// Also write the summary as JSON here.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// The passage of a benchmark (shared by `bench step` and `bench lockstep`).
+#[derive(Debug, clap::Args)]
+pub struct PassageArgs {
     /// Scenario file; default: the built-in default scenario.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
@@ -29,9 +39,26 @@ pub struct StepArgs {
     /// Simulated duration, s (default: the whole passage).
     #[arg(long)]
     pub duration_s: Option<f64>,
-    /// Also write the summary as JSON here.
-    #[arg(long)]
-    pub json: Option<PathBuf>,
+}
+
+impl PassageArgs {
+    /// The scenario with these cars, spans and duration (and the earthquake off unless `seismic`).
+    pub fn scenario(&self, seismic: bool) -> Result<Scenario> {
+        let mut sc = match &self.scenario {
+            Some(p) => Scenario::load(p)?,
+            None => Scenario::builtin(),
+        };
+        sc.train.cars = self.cars.max(1);
+        if let Some(n) = self.spans {
+            sc.structure.viaduct.spans = n.max(1);
+        }
+        if !seismic {
+            sc.excitation.seismic.enabled = false;
+        }
+        sc.solver.duration_s = self.duration_s;
+        sc.validate()?;
+        Ok(sc)
+    }
 }
 
 /// Prints a summary's timing block.
@@ -74,19 +101,9 @@ pub fn print_breakdown(s: &RunSummary) {
 
 /// Runs the benchmark.
 pub fn run(a: StepArgs) -> Result<()> {
-    let mut sc = match &a.scenario {
-        Some(p) => Scenario::load(p)?,
-        None => Scenario::builtin(),
-    };
-    sc.train.cars = a.cars.max(1);
-    if let Some(n) = a.spans {
-        sc.structure.viaduct.spans = n.max(1);
-    }
-    sc.excitation.seismic.enabled = false;
-    sc.solver.duration_s = a.duration_s;
-    sc.validate()?;
+    let sc = a.passage.scenario(false)?;
     let opt = RunOptions {
-        speed_kmh: a.speed_kmh,
+        speed_kmh: a.passage.speed_kmh,
         no_earthquake: true,
         ..Default::default()
     };

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 pub mod accelerogram;
 pub mod bench;
+pub mod bench_lockstep;
 pub mod bench_step;
 pub mod conicity;
 pub mod creep;

@@ -108,8 +108,8 @@ fn monte_carlo(scenario: &Scenario, a: &Args) -> Result<()> {
         scenario.safety.preset = Preset::parse(p, "--safety-preset")?;
     }
     let scenario = &scenario;
-    let engine = study::default_engine()?;
-    let engine = crate::ensemble::Regenerating(engine.as_ref());
+    // the rows of a batch in lockstep (issue 8): the same rows as independent runs, faster
+    let engine = crate::ensemble::Lockstep::new();
     let s = crate::ensemble::study::run_monte_carlo(
         scenario,
         &engine,

@@ -35,6 +35,23 @@ pub trait EnsembleEngine: Sync {
         options: &RunOptions,
         excitation: Option<&Excitation>,
     ) -> Result<RunHistory>;
+    /// Runs the rows of a batch (results in the same order); the default runs them one by one
+    /// in parallel. A lockstep engine ([`super::lockstep::Lockstep`]) steps them together.
+    fn run_rows(&self, rows: &[Row]) -> Vec<Result<RunHistory>> {
+        rows.par_iter()
+            .map(|r| self.run_row(&r.scenario, &r.options, r.excitation))
+            .collect()
+    }
+}
+
+/// One row of a batch as the engine gets it.
+pub struct Row<'a> {
+    /// The row's scenario (drawn parameters applied).
+    pub scenario: Scenario,
+    /// Its run options.
+    pub options: RunOptions,
+    /// Its synthesised excitation (when the engine uses it).
+    pub excitation: Option<&'a Excitation>,
 }
 
 /// A [`RunEngine`] used as an ensemble engine: it regenerates its excitation from the options.
@@ -217,14 +234,26 @@ pub fn run_ensemble(
             Some(p) => Some(p.synthesise(batch, backend)?),
             None => None,
         };
-        batch
-            .par_iter()
+        let rows = batch
+            .iter()
             .enumerate()
             .map(|(i, s)| {
-                let sc = s.apply(cfg, scenario)?;
-                let ex = excitation.as_ref().map(|e| &e[i]);
-                let criteria = match engine.run_row(&sc, &s.run_options(cfg.seed), ex) {
-                    Ok(h) => evaluate(&sc, &h)?,
+                Ok(Row {
+                    scenario: s.apply(cfg, scenario)?,
+                    options: s.run_options(cfg.seed),
+                    excitation: excitation.as_ref().map(|e| &e[i]),
+                })
+            })
+            .collect::<Result<Vec<Row>>>()?;
+        let results = engine.run_rows(&rows);
+        batch
+            .par_iter()
+            .zip(rows.par_iter())
+            .zip(results.into_par_iter())
+            .map(|((s, row), result)| {
+                let sc = &row.scenario;
+                let criteria = match result {
+                    Ok(h) => evaluate(sc, &h)?,
                     Err(Error::Numerical {
                         time_s,
                         location,

@@ -5,7 +5,8 @@
 //!   [`kernel_bench`]: the headless kernel benchmark.
 //! * [`config`]: the `[ensemble]` scenario section; [`sample`]: the inputs of each row from
 //!   (master seed, stream index); [`excitation`]: batched irregularity/accelerogram synthesis.
-//! * [`driver`]: `run_ensemble` (shards, resume, rayon); [`record`]: `realisations.csv`;
+//! * [`driver`]: `run_ensemble` (shards, resume, rayon); [`lockstep`]: the default engine (rows of a
+//!   batch stepped together); [`record`]: `realisations.csv`;
 //!   [`shard`], [`merge`].
 //! * [`fragility`]: lognormal MLE + bootstrap; [`study_output`]: fragility CSVs, charts, report;
 //!   [`study`]: the `monte-carlo` study method (flags, run, outputs).
@@ -16,6 +17,7 @@ pub mod driver;
 pub mod excitation;
 pub mod fragility;
 pub mod kernel_bench;
+pub mod lockstep;
 pub mod merge;
 pub mod record;
 pub mod sample;
@@ -27,6 +29,7 @@ pub use backend::{
     backend, AccelerogramBatch, BackendChoice, CpuBackend, IrregularityBatch, KernelBackend,
 };
 pub use contact_kernels::{ContactBatch, ContactState, CreepBatch, HertzInput, CREEP_OUTPUTS};
-pub use driver::{run_ensemble, EnsembleEngine, EnsembleOptions, Evaluate, Regenerating};
+pub use driver::{run_ensemble, EnsembleEngine, EnsembleOptions, Evaluate, Regenerating, Row};
+pub use lockstep::Lockstep;
 pub use record::CriteriaValues;
 pub use shard::Shard;

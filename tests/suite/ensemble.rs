@@ -466,7 +466,8 @@ impl EnsembleEngine for UsesExcitation {
     }
 }
 
-fn light(mut s: Scenario) -> Scenario {
+/// Light excitation settings for fast tests (also used by the lockstep tests).
+pub(crate) fn light(mut s: Scenario) -> Scenario {
     s.excitation.irregularity.n_frequencies = 200;
     s.excitation.irregularity.dx_m = 0.5;
     // A short record keeps the spectrum-matching generator fast (1 + 4 + 1 s at 0.02 s).

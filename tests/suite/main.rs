@@ -31,6 +31,7 @@ mod fe_rigid_link;
 mod fe_springs;
 mod gpu_parity;
 mod gpu_shaders_valid;
+mod lockstep;
 mod model_pier;
 mod model_vehicle;
 mod model_viaduct;

@@ -23,6 +23,7 @@ pub const GROUP_NODES: usize = 6;
 const PER_NODE: usize = 10;
 
 /// Cache of rail columns of `A⁻¹` for one Δt.
+#[derive(Clone)]
 pub struct FlexCache {
     /// Compact rail index of each equation (u32::MAX = not a rail equation).
     compact: Vec<u32>,

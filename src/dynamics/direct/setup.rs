@@ -228,13 +228,19 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
         }
         TrackKind::Rigid => (TaggedModel::new(), None, None, Vec::new(), 0.0),
     };
+    // The train is modelled at the reference start −lead_in whatever the time offset, and its
+    // wheels' abscissae are shifted to the real start: the round-off of absolute coordinates
+    // would otherwise make the vehicle matrices of every offset differ in the last bits, and the
+    // realisations of an ensemble could not share one factorised system (issue 8).
+    let x_model = -sol.lead_in_m;
+    let shift = x_start - x_model;
     let cars = add_train(
         &mut m,
         &params,
         n_cars,
         s.train.coupling,
         &s.train.coupler,
-        x_start - lead_offset,
+        x_model - lead_offset,
         z_rail,
     )?;
     let asm = m.fe.assemble(&AssemblyOptions::default())?;
@@ -273,7 +279,7 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
                 axle,
                 bogie: if axle <= 2 { 1 } else { 2 },
                 side: if w.side.sign() > 0.0 { 0 } else { 1 },
-                x0: m.fe.nodes[w.node.0][0],
+                x0: m.fe.nodes[w.node.0][0] + shift,
                 point: [Dof::Ux, Dof::Uy, Dof::Uz].map(|d| terms(&dofs, w.node, d)),
                 axle_y: terms(&dofs, w.wheelset_node, Dof::Uy),
                 yaw: terms(&dofs, w.wheelset_node, Dof::Rz),

@@ -3,7 +3,7 @@
 
 use super::coupling::TrainCoupling;
 use super::flexibility::FlexPool;
-use super::setup::{build, Passage};
+use super::setup::{build, Earthquake, Passage};
 use super::statics::{static_equilibrium, StaticState};
 use super::stepper::{DynState, Stepper};
 use super::wheel_law::LawData;
@@ -93,13 +93,21 @@ pub fn simulate(scenario: &Scenario, options: &RunOptions, progress: bool) -> Re
 
 /// The histories of a finished run, or its numerical failure as an error.
 fn history_or_error(run: DirectRun) -> Result<RunHistory> {
-    match run.summary.failure {
+    history_or_failure(run.history, run.summary.failure)
+}
+
+/// The histories, or the run's numerical failure (at the last recorded time) as an error.
+pub(super) fn history_or_failure(
+    history: RunHistory,
+    failure: Option<String>,
+) -> Result<RunHistory> {
+    match failure {
         Some(msg) => Err(Error::numerical(
-            run.history.t.last().copied().unwrap_or(0.0),
+            history.t.last().copied().unwrap_or(0.0),
             "direct method",
             msg,
         )),
-        None => Ok(run.history),
+        None => Ok(history),
     }
 }
 
@@ -135,7 +143,10 @@ impl RunEngine for DirectMethod {
 }
 
 /// Builds the contact table and law constants of the scenario.
-fn law_inputs(scenario: &Scenario, wheel_radius: f64) -> Result<(ContactTable, HertzConstants)> {
+pub(super) fn law_inputs(
+    scenario: &Scenario,
+    wheel_radius: f64,
+) -> Result<(ContactTable, HertzConstants)> {
     let sol = &scenario.solver;
     let g = &scenario.contact.geometry;
     let setup = g.setup()?;
@@ -180,7 +191,7 @@ pub fn simulate_passage(
 }
 
 /// The wheel–rail law of a passage (table geometry, Hertz, the scenario's creep model).
-fn law_data<'a>(
+pub(super) fn law_data<'a>(
     scenario: &Scenario,
     p: &Passage,
     table: &'a ContactTable,
@@ -206,7 +217,7 @@ fn law_data<'a>(
 }
 
 /// The wheels of a passage coupled to its track and irregularities.
-fn coupling_of(p: &Passage) -> TrainCoupling {
+pub(super) fn coupling_of(p: &Passage) -> TrainCoupling {
     TrainCoupling::new(
         p.wheels.clone(),
         p.speed,
@@ -246,7 +257,7 @@ pub fn passage_statics(scenario: &Scenario, p: &Passage) -> Result<StaticState> 
 
 /// What builds the effective matrix `A` and the rail layout of a run: runs with equal keys can
 /// share the rail columns of `A⁻¹` ([`FlexPool`]); speed and excitation do not enter `A`.
-fn flex_key(scenario: &Scenario, n: usize) -> String {
+pub(super) fn flex_key(scenario: &Scenario, n: usize) -> String {
     let json = |v: serde_json::Result<String>| v.unwrap_or_default();
     format!(
         "{n}|{}|{}|{}",
@@ -256,75 +267,55 @@ fn flex_key(scenario: &Scenario, n: usize) -> String {
     )
 }
 
-/// [`simulate_passage`] taking the rail-column cache from `pool` (when one fits) and giving it
-/// back at the end, so later runs of the same model and Δt skip those solves.
-pub fn simulate_passage_with(
+/// The static equilibrium at t = 0 (warning printed when its lateral release did not converge)
+/// and the dynamic state starting from it, with the ground motion's load at t = 0.
+pub(super) fn start_state(
     scenario: &Scenario,
     options: &RunOptions,
-    p: Passage,
-    wall: Instant,
-    progress: bool,
-    pool: Option<&FlexPool>,
-) -> Result<DirectRun> {
-    let sol = &scenario.solver;
-    let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
-    let creep = scenario.contact.creep.build(&scenario.source_name)?;
-    let law = law_data(scenario, &p, &table, hertz, creep.as_ref());
-    let n = p.sys.n();
-    let mut coupling = coupling_of(&p);
-    let setup_s = wall.elapsed().as_secs_f64();
-
-    // static equilibrium under gravity (and the train at rest) at t = 0
-    let t_static = Instant::now();
-    let st = passage_equilibrium(scenario, &p, &mut coupling, &law)?;
-    let static_lateral_residual_m = st.lateral_release_residual_m;
-    if let Some(r) = static_lateral_residual_m {
+    p: &Passage,
+    coupling: &mut TrainCoupling,
+    law: &LawData,
+) -> Result<(DynState, StaticState)> {
+    let mut st = passage_equilibrium(scenario, p, coupling, law)?;
+    if let Some(r) = st.lateral_release_residual_m {
         eprintln!(
             "warning: static equilibrium at {:.1} km/h: the lateral release did not converge \
              (residual {r:.2e} m); starting from the laterally held equilibrium",
             options.speed_kmh
         );
     }
-    let static_s = t_static.elapsed().as_secs_f64();
     let mut f0 = p.gravity.clone();
-    if let Some(e) = &p.earthquake {
-        let ag = e.at(0.0);
-        f0.iter_mut().zip(&e.m_iota).for_each(|(f, m)| *f -= m * ag);
-    }
+    external_load(&p.gravity, p.earthquake.as_ref(), 0.0, &mut f0);
+    let n = p.sys.n();
     let state = DynState {
         t: 0.0,
-        u: st.u,
+        u: std::mem::take(&mut st.u),
         v: vec![0.0; n],
         a: vec![0.0; n],
         f_ext: f0,
-        g: st.g,
+        g: std::mem::take(&mut st.g),
     };
-    let window =
-        (sol.flexibility_window_m / scenario.structure.track.sleeper.spacing).ceil() as usize;
-    let mut stepper = Stepper::new(
-        p.sys.clone(),
-        sol.hht(),
-        state,
-        window,
-        sol.newton_tolerance_m,
-        sol.max_iterations,
-        sol.max_cutbacks,
-        &coupling,
-        pool.and_then(|pl| pl.take(&flex_key(scenario, n))),
-    )?;
-    let gravity = p.gravity.clone();
-    let eq = p.earthquake.clone();
-    let mut load = move |t: f64, f: &mut [f64]| {
-        f.copy_from_slice(&gravity);
-        if let Some(e) = &eq {
-            let ag = e.at(t);
-            if ag != 0.0 {
-                f.iter_mut().zip(&e.m_iota).for_each(|(f, m)| *f -= m * ag);
-            }
-        }
-    };
+    Ok((state, st))
+}
 
-    // outputs
+/// The external load at t: gravity and the relative-motion ground-motion load −M ι a_g(t).
+pub(super) fn external_load(gravity: &[f64], eq: Option<&Earthquake>, t: f64, f: &mut [f64]) {
+    f.copy_from_slice(gravity);
+    if let Some(e) = eq {
+        let ag = e.at(t);
+        if ag != 0.0 {
+            f.iter_mut().zip(&e.m_iota).for_each(|(f, m)| *f -= m * ag);
+        }
+    }
+}
+
+/// Time steps of a passage at Δt = `dt` [s].
+pub(super) fn step_count(p: &Passage, dt: f64) -> u64 {
+    (p.t_end / dt - 1e-9).ceil().max(1.0) as u64
+}
+
+/// Empty histories of the wheels of a passage.
+pub(super) fn new_history(p: &Passage, options: &RunOptions) -> RunHistory {
     let mut hist = RunHistory {
         bridge_entry_s: p.bridge_entry_s,
         bridge_exit_s: p.bridge_exit_s,
@@ -348,6 +339,83 @@ pub fn simulate_passage_with(
             contact: Vec::new(),
         })
         .collect();
+    hist
+}
+
+/// Appends the state's time and the wheels' forces, relative displacements and contact flags.
+pub(super) fn record_wheels(hist: &mut RunHistory, coupling: &TrainCoupling, st: &DynState) {
+    hist.t.push(st.t);
+    let us: Vec<f64> = coupling.dofs().iter().map(|&d| st.u[d]).collect();
+    let rel = coupling.relative(&us);
+    for (i, w) in hist.wheels.iter_mut().enumerate() {
+        let f = &coupling.last[i];
+        let s = if coupling.wheels[i].side == 0 {
+            1.0
+        } else {
+            -1.0
+        };
+        w.q_n.push(f.f[2]);
+        w.y_n.push(-s * f.f[1]);
+        w.dy_m.push(rel[i].0);
+        w.dz_m.push(rel[i].1);
+        w.contact.push(f.flag);
+    }
+}
+
+/// The contact forces of the static state at t = 0 (train at rest), for the first record.
+pub(super) fn forces_at_rest(coupling: &mut TrainCoupling, law: &LawData, u: &[f64]) {
+    coupling.prepare(0.0);
+    let us: Vec<f64> = coupling.dofs().iter().map(|&d| u[d]).collect();
+    let zero = vec![0.0; us.len()];
+    let mut ev = Default::default();
+    let speed = coupling.speed;
+    coupling.speed = 0.0;
+    coupling.evaluate(law, &us, &zero, &mut ev);
+    coupling.speed = speed;
+}
+
+/// [`simulate_passage`] taking the rail-column cache from `pool` (when one fits) and giving it
+/// back at the end, so later runs of the same model and Δt skip those solves.
+pub fn simulate_passage_with(
+    scenario: &Scenario,
+    options: &RunOptions,
+    p: Passage,
+    wall: Instant,
+    progress: bool,
+    pool: Option<&FlexPool>,
+) -> Result<DirectRun> {
+    let sol = &scenario.solver;
+    let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
+    let creep = scenario.contact.creep.build(&scenario.source_name)?;
+    let law = law_data(scenario, &p, &table, hertz, creep.as_ref());
+    let n = p.sys.n();
+    let mut coupling = coupling_of(&p);
+    let setup_s = wall.elapsed().as_secs_f64();
+
+    // static equilibrium under gravity (and the train at rest) at t = 0
+    let t_static = Instant::now();
+    let (state, st) = start_state(scenario, options, &p, &mut coupling, &law)?;
+    let static_lateral_residual_m = st.lateral_release_residual_m;
+    let static_s = t_static.elapsed().as_secs_f64();
+    let window =
+        (sol.flexibility_window_m / scenario.structure.track.sleeper.spacing).ceil() as usize;
+    let mut stepper = Stepper::new(
+        p.sys.clone(),
+        sol.hht(),
+        state,
+        window,
+        sol.newton_tolerance_m,
+        sol.max_iterations,
+        sol.max_cutbacks,
+        &coupling,
+        pool.and_then(|pl| pl.take(&flex_key(scenario, n))),
+    )?;
+    let gravity = p.gravity.clone();
+    let eq = p.earthquake.clone();
+    let mut load = move |t: f64, f: &mut [f64]| external_load(&gravity, eq.as_ref(), t, f);
+
+    // outputs
+    let mut hist = new_history(&p, options);
     let mut probes: Vec<(String, usize, f64, bool)> = Vec::new(); // name, eq, scale, acceleration?
     let mut rel_probes: Vec<(String, usize, f64)> = Vec::new(); // name, eq, x at t = 0 [m]
     for (ci, car) in p.cars.iter().enumerate() {
@@ -435,22 +503,7 @@ pub fn simulate_passage_with(
                   hist: &mut RunHistory,
                   channels: &mut Vec<(String, Vec<f64>)>| {
         let st = &stepper.state;
-        hist.t.push(st.t);
-        let us: Vec<f64> = coupling.dofs().iter().map(|&d| st.u[d]).collect();
-        let rel = coupling.relative(&us);
-        for (i, w) in hist.wheels.iter_mut().enumerate() {
-            let f = &coupling.last[i];
-            let s = if coupling.wheels[i].side == 0 {
-                1.0
-            } else {
-                -1.0
-            };
-            w.q_n.push(f.f[2]);
-            w.y_n.push(-s * f.f[1]);
-            w.dy_m.push(rel[i].0);
-            w.dz_m.push(rel[i].1);
-            w.contact.push(f.flag);
-        }
+        record_wheels(hist, coupling, st);
         for (c, pr) in channels.iter_mut().zip(&probes) {
             // displacements relative to the dead-load state of the structure (the vehicles' own
             // reference entries are zero)
@@ -467,24 +520,10 @@ pub fn simulate_passage_with(
         }
     };
     // t = 0 (static state): evaluate the forces there
-    {
-        coupling.prepare(0.0);
-        let us: Vec<f64> = coupling
-            .dofs()
-            .iter()
-            .map(|&d| stepper.state.u[d])
-            .collect();
-        let zero = vec![0.0; us.len()];
-        let mut ev = Default::default();
-        let speed = coupling.speed;
-        coupling.speed = 0.0;
-        coupling.evaluate(&law, &us, &zero, &mut ev);
-        coupling.speed = speed;
-    }
+    forces_at_rest(&mut coupling, &law, &stepper.state.u);
     record(&stepper, &coupling, &mut hist, &mut channels);
 
-    let dt = sol.dt;
-    let n_steps = (p.t_end / dt - 1e-9).ceil().max(1.0) as u64;
+    let n_steps = step_count(&p, sol.dt);
     let bar = if progress {
         let b = indicatif::ProgressBar::new(n_steps);
         b.set_style(

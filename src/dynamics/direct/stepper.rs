@@ -20,6 +20,10 @@
 //! window by sparse triangular solves ([`FlexCache`]); the step loop reuses its work arrays.
 //!
 //! A failing step is halved up to `max_cutbacks` times (each Δt level factorised on first need).
+//!
+//! The per-realisation part of a step (coupled set, Z, Newton, commit) is [`CoupledStep`], shared
+//! with the lockstep engine ([`super::lockstep`]), which does the structure solves of many
+//! realisations at once.
 
 use super::coupling::{CoupledEval, TrainCoupling};
 use super::flexibility::{dense_flexibility, FlexCache};
@@ -79,31 +83,24 @@ pub struct Stepper {
     pub stats: NewtonStats,
     /// Flexibility counters.
     pub counters: StepCounters,
-    work: NewtonWork,
+    coupled: CoupledStep,
     /// A rail-column cache from an earlier run, used for level 0 when it fits.
     reuse: Option<FlexCache>,
     f1: Vec<f64>,
     rhs: Vec<f64>,
     p: Vec<f64>,
-    /// Scratch of the coupled set (s): forces for the correction, predictor, previous state.
-    fs: Vec<f64>,
-    z: Vec<f64>,
-    u0s: Vec<f64>,
-    us: Vec<f64>,
-    vs: Vec<f64>,
-    prev: Vec<(f64, f64, f64)>,
-    dofs: Vec<usize>,
-    /// S and Δt level that `z` was built for.
-    z_dofs: Vec<usize>,
-    z_of: Option<usize>,
 }
 
 /// Why a step failed (retried with a smaller Δt).
-struct StepFailure {
-    t: f64,
-    worst: usize,
-    residual: f64,
-    message: String,
+pub(crate) struct StepFailure {
+    /// Time aimed at [s].
+    pub t: f64,
+    /// Coupled index with the largest residual (usize::MAX: not a Newton failure, no retry).
+    pub worst: usize,
+    /// Last residual ‖r‖∞ [m].
+    pub residual: f64,
+    /// What went wrong.
+    pub message: String,
 }
 
 impl Stepper {
@@ -135,20 +132,11 @@ impl Stepper {
             timers: StageTimers::default(),
             stats: NewtonStats::default(),
             counters: StepCounters::default(),
-            work: NewtonWork::default(),
+            coupled: CoupledStep::default(),
             reuse,
             f1: vec![0.0; n],
             rhs: vec![0.0; n],
             p: vec![0.0; n],
-            fs: Vec::new(),
-            z: Vec::new(),
-            u0s: Vec::new(),
-            us: Vec::new(),
-            vs: Vec::new(),
-            prev: Vec::new(),
-            dofs: Vec::new(),
-            z_dofs: Vec::new(),
-            z_of: None,
         };
         me.ensure_level(0, coupling)?;
         Ok(me)
@@ -251,17 +239,14 @@ impl Stepper {
         let lv = self.levels[level].as_mut().expect("level built");
         let c = lv.block.coeffs;
         let st = &mut self.state;
-        let n = self.sys.n();
         let t1 = st.t + c.dt;
 
         // 1. right-hand side (eqs. 4.75–4.76 with 4.79–4.80) and the linear predictor
         let start = Instant::now();
         self.f1.iter_mut().for_each(|x| *x = 0.0);
         load(t1, &mut self.f1);
+        load_terms(&c, &[(&self.f1, &*st)], &mut self.rhs);
         let (opa, al) = (c.one_plus_alpha, c.alpha);
-        for i in 0..n {
-            self.rhs[i] = opa * self.f1[i] - al * st.f_ext[i] + al * st.g[i];
-        }
         // M p + C q + α K u with p = a_u u + a_v v + a_a a, q = (1+α)(v_u u − v_v v − v_a a) + α v
         self.fused.apply_hht(
             &mut self.rhs,
@@ -280,46 +265,134 @@ impl Stepper {
         // 2. coupled set and its flexibility
         let start = Instant::now();
         coupling.prepare(t1);
-        self.dofs.clear();
-        self.dofs.extend_from_slice(coupling.dofs());
-        let dofs = &self.dofs;
-        let nv = coupling.vehicle_eqs().len();
-        let s = dofs.len();
+        let cs = &mut self.coupled;
+        cs.take_set(coupling);
         // Z_SS only changes when S does (a wheel moves onto the next element) or with the Δt level
-        if self.z_of != Some(level) || self.z_dofs != *dofs {
+        if cs.z_stale(level) {
             let fstart = Instant::now();
             let before = lv.flex.solves;
-            lv.flex.ensure(&dofs[nv..], &mut lv.block);
+            lv.flex
+                .ensure(&cs.dofs[coupling.vehicle_eqs().len()..], &mut lv.block);
             if lv.flex.solves > before {
                 self.counters.flexibility_solves += lv.flex.solves - before;
                 self.counters.flexibility_s += fstart.elapsed().as_secs_f64();
             }
-            let z = &mut self.z;
-            z.clear();
-            z.resize(s * s, 0.0);
-            for i in 0..nv {
-                z[i * s..i * s + nv].copy_from_slice(&lv.z_vehicle[i * nv..(i + 1) * nv]);
-            }
-            for i in nv..s {
-                for j in nv..s {
-                    z[i * s + j] = lv.flex.get(dofs[i], dofs[j]);
-                }
-            }
-            self.z_dofs.clone_from(dofs);
-            self.z_of = Some(level);
+            cs.build_z(level, coupling.vehicle_eqs().len(), &lv.z_vehicle, &lv.flex);
         }
-        let z = &self.z;
         StageTimers::add(&mut self.timers.assembly, start);
 
         // 3. Newton on the coupled DOFs
-        let half_minus_beta = 0.5 - 1.0 / (c.a_u * c.dt * c.dt);
-        let (u0s, us, prev, vs) = (&mut self.u0s, &mut self.us, &mut self.prev, &mut self.vs);
         let start = Instant::now();
-        u0s.clear();
-        u0s.resize(s, 0.0);
+        let (dofs, u0s) = cs.predictor_slot();
         lv.block.predicted_at(dofs, u0s);
         StageTimers::add(&mut self.timers.structure_solve, start);
-        if let Some(k) = u0s.iter().position(|x| !x.is_finite()) {
+        let iterations = cs.newton(
+            &c,
+            st,
+            coupling,
+            law,
+            (self.tolerance, self.max_iterations),
+            &mut self.timers,
+        )?;
+
+        // 4. exact update with the converged coupling forces
+        let start = Instant::now();
+        let (dofs, fs) = cs.correction(opa);
+        lv.block.finish(dofs, fs, &mut self.p);
+        StageTimers::add(&mut self.timers.structure_solve, start);
+        let start = Instant::now();
+        cs.commit(&c, st, &self.p, &mut self.f1)?;
+        StageTimers::add(&mut self.timers.update, start);
+        Ok(iterations)
+    }
+}
+
+/// `out[i·K + r] = (1+α) f₁ᵢ − α f_ext,ᵢ + α gᵢ` of realisation r = (f₁, state) of `rs`: the load
+/// terms of the HHT right-hand side (before the matrix products), node-major for a batch of K
+/// (K = 1 for a single run).
+pub(crate) fn load_terms(c: &HhtCoefficients, rs: &[(&[f64], &DynState)], out: &mut [f64]) {
+    let (opa, al, kk) = (c.one_plus_alpha, c.alpha, rs.len());
+    let n = rs.first().map_or(0, |r| r.0.len());
+    for i in 0..n {
+        for (o, (f1, st)) in out[i * kk..(i + 1) * kk].iter_mut().zip(rs) {
+            *o = opa * f1[i] - al * st.f_ext[i] + al * st.g[i];
+        }
+    }
+}
+
+/// The per-realisation part of a step on the coupled set S, shared by [`Stepper`] and the
+/// lockstep engine ([`super::lockstep`]): S and its flexibility Z, the predictor at S, Newton, the
+/// coupling forces and the commit of the new state. Work arrays are reused across steps.
+#[derive(Default)]
+pub(crate) struct CoupledStep {
+    work: NewtonWork,
+    /// Coupled equations S of the step (vehicle equations first).
+    pub dofs: Vec<usize>,
+    /// Scratch of S: forces for the correction, flexibility, predictor, iterate, velocities,
+    /// previous state.
+    fs: Vec<f64>,
+    z: Vec<f64>,
+    u0s: Vec<f64>,
+    us: Vec<f64>,
+    vs: Vec<f64>,
+    prev: Vec<(f64, f64, f64)>,
+    /// S and Δt level that `z` was built for.
+    z_dofs: Vec<usize>,
+    z_of: Option<usize>,
+}
+
+impl CoupledStep {
+    /// Takes S from the coupling (after `prepare`).
+    pub fn take_set(&mut self, coupling: &TrainCoupling) {
+        self.dofs.clear();
+        self.dofs.extend_from_slice(coupling.dofs());
+    }
+
+    /// Whether Z must be rebuilt (S or the Δt level changed).
+    pub fn z_stale(&self, level: usize) -> bool {
+        self.z_of != Some(level) || self.z_dofs != self.dofs
+    }
+
+    /// Rebuilds Z_SS from the vehicle block (the first `nv` equations of S) and the rail columns
+    /// (already in `flex`).
+    pub fn build_z(&mut self, level: usize, nv: usize, z_vehicle: &[f64], flex: &FlexCache) {
+        let (dofs, s) = (&self.dofs, self.dofs.len());
+        let z = &mut self.z;
+        z.clear();
+        z.resize(s * s, 0.0);
+        for i in 0..nv {
+            z[i * s..i * s + nv].copy_from_slice(&z_vehicle[i * nv..(i + 1) * nv]);
+        }
+        for i in nv..s {
+            for j in nv..s {
+                z[i * s + j] = flex.get(dofs[i], dofs[j]);
+            }
+        }
+        self.z_dofs.clone_from(dofs);
+        self.z_of = Some(level);
+    }
+
+    /// S and the predictor slot u₀_S (s entries) to be filled by the structure solve.
+    pub fn predictor_slot(&mut self) -> (&[usize], &mut [f64]) {
+        self.u0s.clear();
+        self.u0s.resize(self.dofs.len(), 0.0);
+        (&self.dofs, &mut self.u0s)
+    }
+
+    /// Newton on u_S from the filled predictor; `limits` = (tolerance [m], max iterations).
+    pub fn newton(
+        &mut self,
+        c: &HhtCoefficients,
+        st: &DynState,
+        coupling: &mut TrainCoupling,
+        law: &LawData,
+        limits: (f64, usize),
+        timers: &mut StageTimers,
+    ) -> std::result::Result<usize, StepFailure> {
+        let t1 = st.t + c.dt;
+        let dofs = &self.dofs;
+        let s = dofs.len();
+        if let Some(k) = self.u0s.iter().position(|x| !x.is_finite()) {
             return Err(StepFailure {
                 t: t1,
                 worst: usize::MAX,
@@ -327,6 +400,8 @@ impl Stepper {
                 message: format!("non-finite predicted displacement at equation {}", dofs[k]),
             });
         }
+        let half_minus_beta = 0.5 - 1.0 / (c.a_u * c.dt * c.dt);
+        let (u0s, us, prev, vs) = (&self.u0s, &mut self.us, &mut self.prev, &mut self.vs);
         us.clear();
         us.extend(
             dofs.iter()
@@ -336,6 +411,7 @@ impl Stepper {
         prev.extend(dofs.iter().map(|&d| (st.u[d], st.v[d], st.a[d])));
         vs.clear();
         vs.resize(s, 0.0);
+        let opa = c.one_plus_alpha;
         let nl_time = std::cell::Cell::new(std::time::Duration::ZERO);
         let start = Instant::now();
         let mut eval = |u: &[f64], out: &mut CoupledEval| {
@@ -344,63 +420,73 @@ impl Stepper {
                 let (pu, pv, pa) = prev[k];
                 vs[k] = c.velocity(u[k] - pu, pv, pa);
             }
-            coupling.evaluate(law, u, &vs, out);
+            coupling.evaluate(law, u, vs, out);
             nl_time.set(nl_time.get() + t0.elapsed());
         };
         let res = newton_solve(
-            z,
+            &self.z,
             u0s,
             us,
             opa,
             opa * c.v_u,
-            self.tolerance,
-            self.max_iterations,
+            limits.0,
+            limits.1,
             &mut self.work,
             &mut eval,
         );
         let total = start.elapsed();
-        self.timers.nonlinear_eval += nl_time.get();
-        self.timers.coupled_solve += total.saturating_sub(nl_time.get());
-        let iterations = res.map_err(|f| StepFailure {
+        timers.nonlinear_eval += nl_time.get();
+        timers.coupled_solve += total.saturating_sub(nl_time.get());
+        res.map_err(|f| StepFailure {
             t: t1,
             worst: f.worst,
             residual: f.residual,
             message: f.message,
-        })?;
+        })
+    }
 
-        // 4. exact update with the converged coupling forces
-        let start = Instant::now();
-        let f = &self.work.eval.force;
+    /// S and the correction load −(1+α) f at S of the converged coupling forces f.
+    pub fn correction(&mut self, opa: f64) -> (&[usize], &[f64]) {
         self.fs.clear();
-        self.fs.extend(f.iter().map(|&fk| -opa * fk));
-        lv.block.finish(dofs, &self.fs, &mut self.p);
-        StageTimers::add(&mut self.timers.structure_solve, start);
-        if let Some(i) = self.p.iter().position(|x| !x.is_finite()) {
+        self.fs
+            .extend(self.work.eval.force.iter().map(|&fk| -opa * fk));
+        (&self.dofs, &self.fs)
+    }
+
+    /// Commits the step: the new displacements `p` (n), the coupling forces at S, velocities
+    /// and accelerations (4.79–4.80), t + Δt, and `f1` (the load at t + Δt) as the new f_ext.
+    pub fn commit(
+        &self,
+        c: &HhtCoefficients,
+        st: &mut DynState,
+        p: &[f64],
+        f1: &mut Vec<f64>,
+    ) -> std::result::Result<(), StepFailure> {
+        if let Some(i) = p.iter().position(|x| !x.is_finite()) {
             return Err(StepFailure {
-                t: t1,
+                t: st.t + c.dt,
                 worst: usize::MAX,
                 residual: f64::NAN,
                 message: format!("non-finite displacement at equation {i}"),
             });
         }
-        let start = Instant::now();
+        let f = &self.work.eval.force;
         // clear the previous step's coupling forces (rail DOFs may have left S)
         st.g.iter_mut().for_each(|x| *x = 0.0);
-        for (k, &d) in dofs.iter().enumerate() {
+        for (k, &d) in self.dofs.iter().enumerate() {
             st.g[d] = f[k];
         }
-        for i in 0..n {
-            let u1 = self.p[i];
+        for i in 0..p.len() {
+            let u1 = p[i];
             let d = u1 - st.u[i];
             let a1 = c.acceleration(d, st.v[i], st.a[i]);
             st.v[i] = c.velocity(d, st.v[i], st.a[i]);
             st.a[i] = a1;
             st.u[i] = u1;
         }
-        st.t = t1;
-        std::mem::swap(&mut st.f_ext, &mut self.f1);
-        StageTimers::add(&mut self.timers.update, start);
-        Ok(iterations)
+        st.t += c.dt;
+        std::mem::swap(&mut st.f_ext, f1);
+        Ok(())
     }
 }
 

@@ -115,6 +115,55 @@ impl FusedMatrices {
         }
     }
 
+    /// [`Self::apply_hht`] for K realisations in one pass over the matrices (issue 8):
+    /// `y` is n × K node-major (`y[i·K + r]`), `states[r]` = (u, v, a) of realisation r, `x3` a
+    /// work buffer. Each realisation's sums are those of `apply_hht`, in the same order.
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_hht_multi(
+        &self,
+        y: &mut [f64],
+        x3: &mut Vec<[f64; 3]>,
+        states: &[(&[f64], &[f64], &[f64])],
+        wp: [f64; 3],
+        wq: [f64; 3],
+        s: f64,
+    ) {
+        let kk = states.len();
+        let n = self.col_ptr.len() - 1;
+        x3.clear();
+        x3.resize(n * kk, [0.0; 3]);
+        // node-major fill: 3K read streams, contiguous writes
+        for j in 0..n {
+            for (x, (u, v, a)) in x3[j * kk..(j + 1) * kk].iter_mut().zip(states) {
+                *x = [
+                    wp[0] * u[j] + wp[1] * v[j] + wp[2] * a[j],
+                    wq[0] * u[j] + wq[1] * v[j] + wq[2] * a[j],
+                    s * u[j],
+                ];
+            }
+        }
+        let mut acc = vec![0.0; kk];
+        for j in 0..n {
+            acc.iter_mut().for_each(|a| *a = 0.0);
+            let xj = &x3[j * kk..(j + 1) * kk];
+            let (lo, hi) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            for (&i, w) in self.row_idx[lo..hi].iter().zip(&self.val[lo..hi]) {
+                let i = i as usize;
+                for (yi, x) in y[i * kk..(i + 1) * kk].iter_mut().zip(xj) {
+                    *yi += w[0] * x[0] + w[1] * x[1] + w[2] * x[2];
+                }
+                if self.symmetric && i != j {
+                    for (ac, x) in acc.iter_mut().zip(&x3[i * kk..(i + 1) * kk]) {
+                        *ac += w[0] * x[0] + w[1] * x[1] + w[2] * x[2];
+                    }
+                }
+            }
+            for (yj, ac) in y[j * kk..(j + 1) * kk].iter_mut().zip(&acc) {
+                *yj += ac;
+            }
+        }
+    }
+
     /// Whether only the upper triangle is stored (exactly symmetric M, C, K).
     pub fn is_symmetric(&self) -> bool {
         self.symmetric

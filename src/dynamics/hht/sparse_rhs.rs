@@ -9,35 +9,57 @@
 //! near the wheel costs a small fraction of a full solve. Arithmetic per entry is the same as the
 //! full solve's (zeros skipped), so results agree with it to round-off.
 
+use super::multi_rhs::ColumnWork;
 use faer::sparse::linalg::cholesky::{SymbolicCholesky, SymbolicCholeskyRaw};
+
+/// The node set of `eqs` (original equations) and their elimination-tree ancestors, ascending
+/// (factor ordering); `mark` (all false, n) and `list` (empty) are work arrays, left so.
+pub(super) fn closure_of(
+    parent: &[usize],
+    perm_inv: &[usize],
+    eqs: &[usize],
+    mark: &mut [bool],
+    list: &mut Vec<usize>,
+) -> Vec<usize> {
+    for &e in eqs {
+        let mut k = perm_inv[e];
+        while k != usize::MAX && !mark[k] {
+            mark[k] = true;
+            list.push(k);
+            k = parent[k];
+        }
+    }
+    let mut nodes = std::mem::take(list);
+    for &k in &nodes {
+        mark[k] = false;
+    }
+    nodes.sort_unstable();
+    nodes
+}
 
 /// The simplicial factor `L` (CSC, diagonal first in each column) with its permutation and
 /// elimination tree, plus work arrays (allocation-free after construction).
 pub(crate) struct SimplicialFactor {
-    n: usize,
-    col_ptr: Vec<usize>,
+    pub(super) n: usize,
+    pub(super) col_ptr: Vec<usize>,
     /// Row indices (u32: less memory traffic in the bandwidth-bound solves).
-    row_idx: Vec<u32>,
-    val: Vec<f64>,
+    pub(super) row_idx: Vec<u32>,
+    pub(super) val: Vec<f64>,
     /// `perm_inv[e]`: position of original equation e in the factor's ordering.
-    perm_inv: Vec<usize>,
+    pub(super) perm_inv: Vec<usize>,
     /// `perm_fwd[k]`: original equation at position k.
-    perm_fwd: Vec<usize>,
+    pub(super) perm_fwd: Vec<usize>,
     /// Elimination-tree parent (usize::MAX at a root).
-    parent: Vec<usize>,
-    /// Dense work vector in factor ordering, kept all-zero between calls.
-    work: Vec<f64>,
-    mark: Vec<bool>,
-    list: Vec<usize>,
+    pub(super) parent: Vec<usize>,
+    /// Work arrays of the single-column solves (dense work vector kept all-zero between calls,
+    /// marks, cached closure of the coupled set).
+    col: ColumnWork,
     /// Local index of a node within the current batch's node set.
     local: Vec<usize>,
     /// Batch work (nodes × right-hand sides, row-major).
     block: Vec<f64>,
     /// Forward-solved predicted right-hand side (factor ordering).
     y: Vec<f64>,
-    /// Equations and node set of the last cached closure.
-    cache_key: Vec<usize>,
-    cache_nodes: Vec<usize>,
 }
 
 impl SimplicialFactor {
@@ -73,35 +95,21 @@ impl SimplicialFactor {
             perm_inv,
             perm_fwd,
             parent,
-            work: vec![0.0; n],
-            mark: vec![false; n],
-            list: Vec::new(),
+            col: ColumnWork::new(n),
             local: vec![0; n],
             block: Vec::new(),
             y: vec![0.0; n],
-            cache_key: Vec::new(),
-            cache_nodes: Vec::new(),
         })
     }
 
-    /// Marks `start` and its ancestors (stopping at marked ones), appending new nodes to `list`.
-    fn mark_ancestors(&mut self, mut k: usize) {
-        while k != usize::MAX && !self.mark[k] {
-            self.mark[k] = true;
-            self.list.push(k);
-            k = self.parent[k];
-        }
-    }
-
-    fn clear_marks(&mut self) {
-        for &k in &self.list {
-            self.mark[k] = false;
-        }
-        self.list.clear();
-    }
-
     /// Forward substitution `L y = b` over the (ascending) node list `nodes`, in `work`.
-    fn forward(work: &mut [f64], col_ptr: &[usize], row_idx: &[u32], val: &[f64], nodes: &[usize]) {
+    pub(super) fn forward(
+        work: &mut [f64],
+        col_ptr: &[usize],
+        row_idx: &[u32],
+        val: &[f64],
+        nodes: &[usize],
+    ) {
         for &k in nodes {
             let (a, b) = (col_ptr[k], col_ptr[k + 1]);
             let xk = work[k] / val[a];
@@ -116,7 +124,13 @@ impl SimplicialFactor {
 
     /// Back substitution `Lᵀ x = y` at node `k` (its ancestors already solved).
     #[inline]
-    fn back_at(work: &mut [f64], col_ptr: &[usize], row_idx: &[u32], val: &[f64], k: usize) {
+    pub(super) fn back_at(
+        work: &mut [f64],
+        col_ptr: &[usize],
+        row_idx: &[u32],
+        val: &[f64],
+        k: usize,
+    ) {
         let (a, b) = (col_ptr[k], col_ptr[k + 1]);
         let mut s = work[k];
         for (&i, &l) in row_idx[a + 1..b].iter().zip(&val[a + 1..b]) {
@@ -127,16 +141,8 @@ impl SimplicialFactor {
 
     /// The node set of `eqs` and their ancestors, ascending (factor ordering).
     fn closure(&mut self, eqs: &[usize]) -> Vec<usize> {
-        self.clear_marks();
-        for &e in eqs {
-            self.mark_ancestors(self.perm_inv[e]);
-        }
-        let mut nodes = std::mem::take(&mut self.list);
-        for &k in &nodes {
-            self.mark[k] = false;
-        }
-        nodes.sort_unstable();
-        nodes
+        let w = &mut self.col;
+        closure_of(&self.parent, &self.perm_inv, eqs, &mut w.mark, &mut w.list)
     }
 
     /// `out[j·r + i] = (A⁻¹ e_{rhs[j]})[rows[i]]` (r = rows.len()): a forward solve along the
@@ -197,8 +203,8 @@ impl SimplicialFactor {
                 out[j * r + i] = w[li + j];
             }
         }
-        self.list = nodes;
-        self.list.clear();
+        self.col.list = nodes;
+        self.col.list.clear();
     }
 
     /// Forward half of `A x = b` for a full right-hand side (kept for [`Self::predicted_at`] and
@@ -219,64 +225,24 @@ impl SimplicialFactor {
         }
     }
 
-    /// [`Self::closure`] of `eqs`, cached: the coupled set is the same for a step's predictor and
-    /// correction and changes only every few steps.
-    fn closure_cached(&mut self, eqs: &[usize]) -> Vec<usize> {
-        if self.cache_key != eqs {
-            let nodes = self.closure(eqs);
-            self.cache_nodes.clone_from(&nodes);
-            self.list = nodes;
-            self.list.clear();
-            self.cache_key.clear();
-            self.cache_key.extend_from_slice(eqs);
-        }
-        std::mem::take(&mut self.cache_nodes)
-    }
-
     /// The predicted solution `A⁻¹ b` at equations `rows` only (back solve on their ancestors).
     pub fn predicted_at(&mut self, rows: &[usize], out: &mut [f64]) {
-        let nodes = self.closure_cached(rows);
-        for &k in &nodes {
-            self.work[k] = self.y[k];
-        }
-        for &k in nodes.iter().rev() {
-            Self::back_at(&mut self.work, &self.col_ptr, &self.row_idx, &self.val, k);
-        }
-        for (o, &e) in out.iter_mut().zip(rows) {
-            *o = self.work[self.perm_inv[e]];
-        }
-        for &k in &nodes {
-            self.work[k] = 0.0;
-        }
-        self.cache_nodes = nodes;
+        let mut w = std::mem::replace(&mut self.col, ColumnWork::new(0));
+        self.predicted_at_column(&self.y, 1, 0, rows, out, &mut w);
+        self.col = w;
     }
 
     /// `x = A⁻¹ (b + c)` with `b` the predicted right-hand side and `c` sparse (values `vals` at
     /// equations `idx`, duplicates summed): sparse forward solve of c, one full back solve.
     pub fn finish(&mut self, idx: &[usize], vals: &[f64], x: &mut [f64]) {
         assert_eq!(x.len(), self.n);
-        let nodes = self.closure_cached(idx);
-        for (&e, &v) in idx.iter().zip(vals) {
-            self.work[self.perm_inv[e]] += v;
-        }
-        Self::forward(
-            &mut self.work,
-            &self.col_ptr,
-            &self.row_idx,
-            &self.val,
-            &nodes,
-        );
-        for &k in &nodes {
-            self.y[k] += self.work[k];
-            self.work[k] = 0.0;
-        }
-        for k in (0..self.n).rev() {
-            Self::back_at(&mut self.y, &self.col_ptr, &self.row_idx, &self.val, k);
-        }
-        for (k, &e) in self.perm_fwd.iter().enumerate() {
-            x[e] = self.y[k];
-        }
-        self.cache_nodes = nodes;
+        let mut w = std::mem::replace(&mut self.col, ColumnWork::new(0));
+        let mut y = std::mem::take(&mut self.y);
+        self.add_sparse_column(idx, vals, &mut y, 1, 0, &mut w);
+        self.back_multi(&mut y, 1);
+        self.gather_columns(&y, 1, &mut [x]);
+        self.col = w;
+        self.y = y;
     }
 
     /// Mean length of the elimination-tree path from an equation in `eqs` to the root (cost

@@ -147,6 +147,12 @@ impl StructureBlock {
         )
     }
 
+    /// The simplicial factor (None when faer chose a supernodal one), for the lockstep solves of
+    /// several realisations on this block ([`super::multi_rhs`]).
+    pub fn simplicial(&self) -> Option<&SimplicialFactor> {
+        self.sparse.as_ref()
+    }
+
     /// Number of equations.
     pub fn n(&self) -> usize {
         self.symbolic.nrows()
