@@ -6,6 +6,7 @@ use crate::dynamics::direct::{simulate_full, DirectRun};
 use crate::dynamics::history::RunOptions;
 use crate::error::{Error, Result};
 use crate::plot::{save_grid, Chart, Series};
+use crate::scenario::solver::ContactSearch;
 use crate::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -50,6 +51,17 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Contact-search mode (overrides `solver.contact_search`): `table` (lookup table, one point
+    /// per wheel) or `online` (contact search at each Newton iteration, up to two points per wheel).
+    #[arg(long, value_enum)]
+    pub contact_search: Option<ContactSearchArg>,
+}
+
+/// Values of `--contact-search`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ContactSearchArg {
+    Table,
+    Online,
 }
 
 /// Runs the command.
@@ -60,6 +72,11 @@ pub fn run(a: Args) -> Result<()> {
             return Err(Error::input("<cli>", "--cars", "expected at least one car"));
         }
         scenario.train.cars = c;
+    }
+    match a.contact_search {
+        Some(ContactSearchArg::Table) => scenario.solver.contact_search = ContactSearch::Table,
+        Some(ContactSearchArg::Online) => scenario.solver.contact_search = ContactSearch::Online,
+        None => {}
     }
     let options = RunOptions {
         speed_kmh: a.speed_kmh,

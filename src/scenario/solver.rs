@@ -7,8 +7,14 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ContactSearch {
-    /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast).
+    /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast): one
+    /// contact point per wheel, fixed Hertz curvatures (`rail_crown_radius_m`, wheel radius).
     Table,
+    /// Online search (§4.3.2) at every evaluation of the law: up to two contact points per
+    /// wheel (tread + flange), each with its own penetration, contact angle, rolling radius and
+    /// Hertz constants from its local curvatures; warm-started from the previous step, the flange
+    /// jump predicted by the lookup table. Slower (see `src/validate/rtri.rs` for measured ratios).
+    Online,
 }
 
 /// What the train runs on.
@@ -45,8 +51,9 @@ pub struct SolverConfig {
     /// Simulated duration [s]; default none = until the trailing wheelset has run `run_out_m` past
     /// the viaduct (needed for a train at rest).
     pub duration_s: Option<f64>,
-    /// Contact-search mode: "table" (default; the online search is not wired into the time
-    /// integration yet).
+    /// Contact-search mode of the time integration: "table" (default, lookup-table
+    /// interpolation) or "online" (contact search at each Newton iteration, up to two points per
+    /// wheel); see [`ContactSearch`].
     pub contact_search: ContactSearch,
     /// Lateral half-range of the contact lookup table [m]; default 0.012 (beyond flange contact).
     pub table_half_range_m: f64,

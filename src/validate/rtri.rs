@@ -29,6 +29,14 @@
 //!   the thesis shows three flange impacts) and its largest |Y| (reported next to the ≈ 9–12 kN
 //!   peaks of Fig. 5.34 read from its axis, tolerance 100 %: a different vehicle).
 //!
+//! Contact search (`contact_search`, default "table"): the detail run BS L = 20 m shows no flange
+//! contact in either mode (measured, 2-core machine, spans [20], speeds [300, 400] km/h): table
+//! mode max |Y| of the first wheelset 12.6 kN at 300 km/h and 14.6 kN at 400 km/h, 0 flange steps;
+//! online mode (up to two points per wheel) 11.5 kN and 10.7 kN, 0 flange steps, about 10× the wall
+//! time (3.0 s vs 0.3 s for the two runs). So the missing flange impacts are not the table's single
+//! contact point: the relative lateral wheelset displacement stays below the flange jump of the
+//! S1002/UIC60 pair (≈ 5.7–6.3 mm), and the case keeps table mode.
+//!
 //! Acceleration above the rear bogie: a_y + (x_rb − x_cg) ψ̈ of the carbody (yaw ψ), read from
 //! the carbody's free equations through extra output points of the passage.
 
@@ -41,7 +49,7 @@ use crate::error::{Error, Result};
 use crate::excitation::irregularity::RailIrregularities;
 use crate::fe::Dof;
 use crate::plot::{Chart, Series};
-use crate::scenario::solver::TrackKind;
+use crate::scenario::solver::{ContactSearch, TrackKind};
 use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -110,6 +118,9 @@ pub struct RtriConfig {
     /// Detail run (contact-force plot, flange checks): shape, span [m], speed [km/h].
     /// Default bending, 20 m, 300 km/h (Fig. 5.34).
     pub detail: (Shape, f64, f64),
+    /// Contact-search mode of the runs (`solver.contact_search`): "table" or "online".
+    /// Default "table".
+    pub contact_search: ContactSearch,
 }
 
 impl Default for RtriConfig {
@@ -128,6 +139,7 @@ impl Default for RtriConfig {
             lead_in_m: 10.0,
             run_out_m: 20.0,
             detail: (Shape::Bending, 20.0, 300.0),
+            contact_search: ContactSearch::Table,
         }
     }
 }
@@ -254,6 +266,7 @@ pub fn passage(
     // the timing needs the car geometry: build once without duration to read it
     let mut s = rig.clone();
     s.solver.duration_s = Some(cfg.dt_s);
+    s.solver.contact_search = cfg.contact_search;
     let probe = build(&s, &opt)?;
     let cb = probe.cars[0].carbody;
     let x_trail0 = probe

@@ -15,6 +15,7 @@ mod contact_mechanics_models;
 mod contact_mechanics_table;
 mod dynamics_fe_moving_force;
 mod dynamics_hht;
+mod dynamics_online;
 mod dynamics_reference;
 mod dynamics_run;
 mod dynamics_statics_irregular;

@@ -100,6 +100,19 @@ impl ContactGeometryConfig {
         )
     }
 
+    /// Rigid-wheelset lookup table of this geometry for y ∈ [−half_range, half_range] [m] with
+    /// step `step` [m], no yaw (Appendix A).
+    pub fn table(&self, half_range: f64, step: f64) -> Result<super::table::ContactTable> {
+        super::table::ContactTable::build(
+            &self.setup()?,
+            -half_range,
+            half_range,
+            step,
+            &[],
+            &self.search_settings(),
+        )
+    }
+
     /// Search settings (defaults; exposed for later tuning).
     pub fn search_settings(&self) -> SearchSettings {
         SearchSettings::default()

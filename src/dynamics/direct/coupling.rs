@@ -9,7 +9,9 @@
 //! tangents are K_t = −Tᵀ ∂F/∂Δ D, C_t = −Tᵀ ∂F/∂Δ̇ D (forward differences of the law).
 
 use super::rail::RailTrack;
-use super::wheel_law::{wheel_force_tangent, LawData, WheelForce};
+use super::wheel_law::{
+    wheel_force_tangent, wheel_force_tangent_online, LawData, OnlineContact, OnlineWarm, WheelForce,
+};
 use crate::excitation::irregularity::RailIrregularities;
 
 /// A wheel of the train as the coupling needs it.
@@ -31,6 +33,8 @@ pub struct WheelDef {
     pub axle_y: Vec<(usize, f64)>,
     /// Terms of the wheelset yaw θz.
     pub yaw: Vec<(usize, f64)>,
+    /// Terms of the wheelset roll θx (used by the online contact search only).
+    pub roll: Vec<(usize, f64)>,
     /// Static wheel load [N].
     pub static_load: f64,
 }
@@ -40,6 +44,8 @@ pub struct WheelDef {
 struct WheelMap {
     disp: [Vec<(usize, f64)>; 5],
     offset: [f64; 5],
+    /// Wheelset roll θx (online contact search).
+    roll: Vec<(usize, f64)>,
     /// Element under the wheel (None = rigid rail).
     element: Option<usize>,
 }
@@ -70,6 +76,23 @@ pub struct TrainCoupling {
     /// static deflection of the FE track under a wheel (set by the static solve), so that a wheel
     /// runs from the rigid onto the FE track (and off it) without a step.
     pub rigid_offset: f64,
+    /// Online mode: each wheel's contact search result at the last evaluation (None in table mode).
+    pub contacts: Vec<Option<OnlineContact>>,
+    /// Online mode: each wheel's warm start, the search result of the last accepted state
+    /// ([`Self::accept`]); default: none (cold search with scans).
+    warm: Vec<OnlineWarm>,
+    /// Online mode: each wheel's contact branch within the current step, the solution of its
+    /// first evaluation after [`Self::prepare`] (scan-checked, so a jump is found there); later
+    /// evaluations of the step follow it with trusted warm starts (`from_table`), so that within
+    /// the Newton iterations the force is a smooth function of the pose (a tread point jumping
+    /// between the two overlap regions of S1002/UIC60 made Newton cycle).
+    step_warm: Vec<Option<OnlineWarm>>,
+    /// Online mode: follow the step's contact branch ([`Self::step_warm`]); default false (the
+    /// static solve, whose iterations move the wheels far from their start, searches every
+    /// evaluation scan-checked). Set for the time stepping.
+    pub follow_branch: bool,
+    /// Online mode: the last contact-search failure (wheel and reason), for the step's error.
+    pub search_failure: Option<String>,
 }
 
 /// Forces and tangents at the coupled DOFs.
@@ -120,6 +143,11 @@ impl TrainCoupling {
             diag_extra: Vec::new(),
             rail_reference: None,
             rigid_offset: 0.0,
+            contacts: vec![None; nw],
+            warm: vec![OnlineWarm::default(); nw],
+            step_warm: vec![None; nw],
+            follow_branch: false,
+            search_failure: None,
         }
     }
 
@@ -165,6 +193,7 @@ impl TrainCoupling {
         }
         self.dofs.clear();
         self.dofs.extend_from_slice(&self.vehicle_eqs);
+        self.step_warm.iter_mut().for_each(|w| *w = None);
         let mut rail_points = Vec::with_capacity(self.wheels.len());
         let mut rail_eqs: Vec<usize> = Vec::new();
         for i in 0..self.wheels.len() {
@@ -207,6 +236,8 @@ impl TrainCoupling {
             map(&w.axle_y, 1.0, &mut m.disp[3]);
             map(&p.y, -1.0, &mut m.disp[3]);
             map(&w.yaw, 1.0, &mut m.disp[4]);
+            m.roll.clear();
+            map(&w.roll, 1.0, &mut m.roll);
             m.offset = [0.0, -lat, -vert, -lat, 0.0];
             m.element = p.element;
         }
@@ -232,7 +263,51 @@ impl TrainCoupling {
                 dot(&m.disp[2], v),
                 dot(&m.disp[4], v),
             ];
-            let (f, kd, kv) = wheel_force_tangent(law, w.side, self.speed, &disp, &vel);
+            let (f, kd, kv) = match &law.online {
+                None => {
+                    let (f, kd5, kv) = wheel_force_tangent(law, w.side, self.speed, &disp, &vel);
+                    // no roll column in table mode (zero entries add nothing below)
+                    let kd: [[f64; 6]; 3] = std::array::from_fn(|a| {
+                        std::array::from_fn(|j| kd5[a].get(j).copied().unwrap_or(0.0))
+                    });
+                    (f, kd, kv)
+                }
+                Some(g) => {
+                    let d6 = [disp[0], disp[1], disp[2], disp[3], disp[4], dot(&m.roll, u)];
+                    let warm = match &self.step_warm[i] {
+                        None => g.warm_start(law.table, w.side, &self.warm[i], &d6),
+                        Some(b) => {
+                            let mut ws = g.warm_start(law.table, w.side, b, &d6);
+                            ws.start.from_table = true;
+                            ws
+                        }
+                    };
+                    match wheel_force_tangent_online(law, g, w.side, self.speed, &d6, &vel, &warm) {
+                        Ok((f, c, kd, kv)) => {
+                            self.contacts[i] = Some(c);
+                            if self.follow_branch && self.step_warm[i].is_none() {
+                                self.step_warm[i] = Some(c.warm());
+                            }
+                            (f, kd, kv)
+                        }
+                        Err(msg) => {
+                            self.search_failure = Some(format!(
+                                "car {}, wheel {}{}: {msg}",
+                                w.car,
+                                w.axle,
+                                if w.side == 0 { 'L' } else { 'R' }
+                            ));
+                            self.contacts[i] = None;
+                            self.last[i] = WheelForce::default();
+                            // a non-finite force fails this Newton iteration (step cut back)
+                            if let Some(x) = out.force.first_mut() {
+                                *x = f64::NAN;
+                            }
+                            continue;
+                        }
+                    }
+                }
+            };
             self.last[i] = f;
             if f.normal <= 0.0 {
                 continue;
@@ -240,7 +315,7 @@ impl TrainCoupling {
             for (a, ta) in m.disp[..3].iter().enumerate() {
                 for &(k, ck) in ta {
                     out.force[k] -= ck * f.f[a];
-                    for (j, dj) in m.disp.iter().enumerate() {
+                    for (j, dj) in m.disp.iter().chain([&m.roll]).enumerate() {
                         let g = kd[a][j];
                         if g != 0.0 {
                             for &(l, cl) in dj {
@@ -263,6 +338,14 @@ impl TrainCoupling {
         for (k, &e) in self.diag_extra.iter().enumerate().take(s) {
             out.stiffness[k * s + k] += e;
             out.force[k] += e * u[k];
+        }
+    }
+
+    /// Online mode: takes the last evaluation's contact points as the warm starts of the next
+    /// evaluations (call after a converged step or static state); no effect in table mode.
+    pub fn accept(&mut self) {
+        for (w, c) in self.warm.iter_mut().zip(&self.contacts) {
+            *w = c.map(|c| c.warm()).unwrap_or_default();
         }
     }
 

@@ -277,6 +277,7 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
                 point: [Dof::Ux, Dof::Uy, Dof::Uz].map(|d| terms(&dofs, w.node, d)),
                 axle_y: terms(&dofs, w.wheelset_node, Dof::Uy),
                 yaw: terms(&dofs, w.wheelset_node, Dof::Rz),
+                roll: terms(&dofs, w.wheelset_node, Dof::Rx),
                 static_load: w.static_load,
             });
         }

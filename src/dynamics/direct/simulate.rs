@@ -6,14 +6,15 @@ use super::flexibility::FlexPool;
 use super::setup::{build, Passage};
 use super::statics::{static_equilibrium, StaticState};
 use super::stepper::{DynState, Stepper};
-use super::wheel_law::LawData;
+use super::wheel_law::{LawData, OnlineGeometry};
 use crate::contact::creep_model::CreepModel;
-use crate::contact::geometry::{ContactTable, FIELDS};
+use crate::contact::geometry::{ContactTable, ElasticMaterial};
 use crate::contact::mechanics::hertz::HertzConstants;
 use crate::dynamics::hht::StageTimers;
 use crate::dynamics::history::{RunEngine, RunHistory, RunOptions, WheelHistory};
 use crate::fe::Dof;
 use crate::model::vehicle::Side;
+use crate::scenario::solver::ContactSearch;
 use crate::scenario::Scenario;
 use crate::{Error, Result};
 use serde::Serialize;
@@ -55,6 +56,12 @@ pub struct RunSummary {
     pub factor_mean_path: Option<f64>,
     /// Numerical failure message when the run stopped early.
     pub failure: Option<String>,
+    /// Contact-search mode of the run ("table" or "online", `solver.contact_search`).
+    pub contact_search: String,
+    /// Online mode: contact searches that lost convergence during the run (each failed its Newton
+    /// iteration and had the step cut back; a run that could not recover reports `failure`). 0 in
+    /// table mode.
+    pub contact_search_failures: usize,
     /// Residual [m] of the static solve's lateral release when it did not converge (the run then
     /// starts from the laterally held equilibrium; also printed as a warning); `None` otherwise.
     pub static_lateral_residual_m: Option<f64>,
@@ -138,9 +145,7 @@ impl RunEngine for DirectMethod {
 fn law_inputs(scenario: &Scenario, wheel_radius: f64) -> Result<(ContactTable, HertzConstants)> {
     let sol = &scenario.solver;
     let g = &scenario.contact.geometry;
-    let setup = g.setup()?;
-    let h = sol.table_half_range_m;
-    let table = ContactTable::build(&setup, -h, h, sol.table_step_m, &[], &g.search_settings())?;
+    let table = g.table(sol.table_half_range_m, sol.table_step_m)?;
     let c = &scenario.contact.creep;
     let young = 2.0 * c.g_pa * (1.0 + c.nu);
     let hertz = HertzConstants::new(
@@ -179,30 +184,36 @@ pub fn simulate_passage(
     simulate_passage_with(scenario, options, p, wall, progress, None)
 }
 
-/// The wheel–rail law of a passage (table geometry, Hertz, the scenario's creep model).
+/// The wheel–rail law of a passage (table geometry or the online search of
+/// `solver.contact_search`, Hertz, the scenario's creep model).
 fn law_data<'a>(
     scenario: &Scenario,
     p: &Passage,
     table: &'a ContactTable,
     hertz: HertzConstants,
     creep: &'a dyn CreepModel,
-) -> LawData<'a> {
-    let mut row = [0.0; FIELDS];
-    table.interpolate(0.0, 0.0, &mut row);
-    LawData {
+) -> Result<LawData<'a>> {
+    let online = match scenario.solver.contact_search {
+        ContactSearch::Table => None,
+        ContactSearch::Online => {
+            let g = &scenario.contact.geometry;
+            let c = &scenario.contact.creep;
+            Some(OnlineGeometry::new(
+                g.setup()?,
+                g.search_settings(),
+                ElasticMaterial::from_shear(c.g_pa, c.nu),
+            )?)
+        }
+    };
+    let c = &scenario.contact.creep;
+    Ok(LawData::with_table(
         table,
         hertz,
         creep,
-        g: scenario.contact.creep.g_pa,
-        nu: scenario.contact.creep.nu,
-        mu: scenario.contact.creep.mu,
-        v_reg: scenario.contact.creep.v_reg_m_s,
-        semi_spacing: p.params.contact_semi_spacing,
-        r_centre: [row[5], row[9]],
-        creep_on: true,
-        search_time: Default::default(),
-        creep_time: Default::default(),
-    }
+        [c.g_pa, c.nu, c.mu, c.v_reg_m_s],
+        p.params.contact_semi_spacing,
+        online,
+    ))
 }
 
 /// The wheels of a passage coupled to its track and irregularities.
@@ -224,14 +235,23 @@ fn passage_equilibrium(
     coupling: &mut TrainCoupling,
     law: &LawData,
 ) -> Result<StaticState> {
-    static_equilibrium(
+    let st = static_equilibrium(
         &p.sys,
         coupling,
         law,
         &p.wheelset_eqs,
         &p.gravity,
         scenario.solver.newton_tolerance_m * 1e-2,
-    )
+    );
+    // a failed contact search (online mode) names its wheel
+    match (st, coupling.search_failure.take()) {
+        (Err(e), Some(m)) => Err(Error::numerical(
+            0.0,
+            "static equilibrium",
+            format!("{m}: {e}"),
+        )),
+        (st, _) => st,
+    }
 }
 
 /// The static equilibrium of a built passage alone: the initial state [`simulate_passage`] starts
@@ -239,7 +259,7 @@ fn passage_equilibrium(
 pub fn passage_statics(scenario: &Scenario, p: &Passage) -> Result<StaticState> {
     let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
-    let law = law_data(scenario, p, &table, hertz, creep.as_ref());
+    let law = law_data(scenario, p, &table, hertz, creep.as_ref())?;
     let mut coupling = coupling_of(p);
     passage_equilibrium(scenario, p, &mut coupling, &law)
 }
@@ -269,7 +289,7 @@ pub fn simulate_passage_with(
     let sol = &scenario.solver;
     let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
-    let law = law_data(scenario, &p, &table, hertz, creep.as_ref());
+    let law = law_data(scenario, &p, &table, hertz, creep.as_ref())?;
     let n = p.sys.n();
     let mut coupling = coupling_of(&p);
     let setup_s = wall.elapsed().as_secs_f64();
@@ -480,6 +500,8 @@ pub fn simulate_passage_with(
         coupling.speed = 0.0;
         coupling.evaluate(&law, &us, &zero, &mut ev);
         coupling.speed = speed;
+        coupling.accept();
+        coupling.follow_branch = true;
     }
     record(&stepper, &coupling, &mut hist, &mut channels);
 
@@ -573,6 +595,11 @@ pub fn simulate_passage_with(
         factor_nnz,
         factor_mean_path,
         failure,
+        contact_search: match sol.contact_search {
+            ContactSearch::Table => "table".into(),
+            ContactSearch::Online => "online".into(),
+        },
+        contact_search_failures: law.online.as_ref().map_or(0, |g| g.failures.get()),
     };
     if let (Some(pl), Some(c)) = (pool, stepper.take_flex_cache()) {
         pl.put(flex_key(scenario, n), c);

@@ -365,8 +365,13 @@ impl Stepper {
             t: t1,
             worst: f.worst,
             residual: f.residual,
-            message: f.message,
+            // a contact-search failure (online mode) names its wheel
+            message: match coupling.search_failure.take() {
+                Some(m) => format!("{m} ({})", f.message),
+                None => f.message,
+            },
         })?;
+        coupling.accept();
 
         // 4. exact update with the converged coupling forces
         let start = Instant::now();

@@ -18,10 +18,16 @@
 //! is not applied (small).
 
 use crate::contact::creep_model::{CreepInput, CreepModel};
-use crate::contact::geometry::{ContactTable, FIELDS};
+use crate::contact::geometry::convex::NewtonSettings;
+use crate::contact::geometry::{
+    equilibrium, search_wheel, ContactPoint, ContactTable, ElasticMaterial, SearchMethod,
+    SearchSettings, SearchStatus, SearchWorkspace, Side, TrackSetup, WarmStart, WheelContact,
+    WheelPose, FIELDS,
+};
 use crate::contact::mechanics::hertz::HertzConstants;
 use crate::contact::mechanics::kalker_coefficients::kalker;
-use std::cell::Cell;
+use crate::error::Result;
+use std::cell::{Cell, RefCell};
 use std::time::{Duration, Instant};
 
 /// Contact-angle magnitude above which a contact counts as a flange contact [rad] (≈ 20°).
@@ -38,8 +44,11 @@ pub struct WheelForce {
     pub approach: f64,
     /// Contact angle [rad].
     pub angle: f64,
-    /// Contact flag: 0 none, 1 tread, 2 flange.
+    /// Contact flag: 0 none, 1 tread, 2 flange (a loaded point with |contact angle| >
+    /// [`FLANGE_ANGLE`]).
     pub flag: u8,
+    /// Number of loaded contact points (0, 1; up to 2 in online mode: tread + flange). Default 0.
+    pub points: u8,
 }
 
 /// Data shared by all wheels.
@@ -65,6 +74,341 @@ pub struct LawData<'a> {
     /// Accumulated wall time of the geometry (table) evaluations and of the creep model.
     pub search_time: Cell<Duration>,
     pub creep_time: Cell<Duration>,
+    /// Online contact search (`[solver] contact_search = "online"`); None (default) = table mode.
+    pub online: Option<OnlineGeometry>,
+}
+
+impl<'a> LawData<'a> {
+    /// A law on `table` with its centred rolling radii, creep on, zero timers; `material` =
+    /// [G (Pa), ν, μ, v_reg (m/s)], `semi_spacing` e [m], `online` None for table mode.
+    pub fn with_table(
+        table: &'a ContactTable,
+        hertz: HertzConstants,
+        creep: &'a dyn CreepModel,
+        material: [f64; 4],
+        semi_spacing: f64,
+        online: Option<OnlineGeometry>,
+    ) -> Self {
+        let mut row = [0.0; FIELDS];
+        table.interpolate(0.0, 0.0, &mut row);
+        let [g, nu, mu, v_reg] = material;
+        LawData {
+            table,
+            hertz,
+            creep,
+            g,
+            nu,
+            mu,
+            v_reg,
+            semi_spacing,
+            r_centre: [row[5], row[9]],
+            creep_on: true,
+            search_time: Default::default(),
+            creep_time: Default::default(),
+            online,
+        }
+    }
+}
+
+/// The online contact search of the dynamics (thesis §4.3.2, `contact_search = "online"`): each
+/// wheel's contact points from [`search_wheel`] at its pose relative to its rail, up to two per
+/// wheel (tread + flange), each with its own penetration, contact angle, rolling radius and Hertz
+/// constants from its local curvatures (eqs. 4.32–4.35, 4.40).
+pub struct OnlineGeometry {
+    /// Profiles and their placement (gauge, flange-back spacing, r0) of `[contact.geometry]`.
+    pub setup: TrackSetup,
+    /// Settings of the search (defaults of [`SearchSettings`], concavity ratio at least
+    /// [`ONLINE_CONCAVITY_RATIO`]).
+    pub settings: SearchSettings,
+    /// Pose height (downwards) of each wheel's axis point (left, right) at the centred rigid
+    /// equilibrium [m]: with Δz = 0 the centred wheel just touches its rail, as in table mode.
+    pub z_centre: [f64; 2],
+    /// Elastic constants of wheel and rail for the Hertz constants (E = 2G(1 + ν) of `[contact.creep]`).
+    pub material: ElasticMaterial,
+    /// Lateral window [m] of the table's flange-jump prediction (thesis §4.3.2.1): when the
+    /// previous solution has no flange candidate, the flange is searched from the nearest table
+    /// row with flange contact within ± this of the wheelset position. Default 2 mm.
+    pub flange_margin: f64,
+    /// Buffers of the concave search.
+    pub workspace: RefCell<SearchWorkspace>,
+    /// Searches that lost convergence (each reported as a failed Newton iteration; the step is
+    /// then cut back, and the run fails with the time and the wheel if the cut-backs do not help).
+    pub failures: Cell<usize>,
+}
+
+/// Concavity ratio of the online search in the dynamics ([`SearchSettings::concavity_ratio`],
+/// raised from its default 0.9): a convex Newton point is kept up to a conformal contact
+/// (wheel hollowness = rail crown curvature, relative curvature B → 0, where Hertz still applies
+/// with the floor of [`crate::contact::geometry::elastic::MIN_B_OVER_A`]). (With the default 0.9 the S1002
+/// tread point on the UIC60 crown (κ_w ≈ −0.9 κ_r near y ≈ ±1 mm) flips between the convex and
+/// the discretised concave search under sub-micrometre pose changes, a force discontinuity on
+/// which the dynamic Newton cycles.
+pub const ONLINE_CONCAVITY_RATIO: f64 = 0.9;
+
+/// Tolerance of the convex Newton search in the dynamics [m] (the geometry default is 1e-10):
+/// the contact angle's error from the stopping point (κ·Δs ≈ 1e-9 rad at 1e-10 m) moves the lateral
+/// force by ~1e-4 N, which the vehicle's flexibility turns into ~1e-10 m of residual, the dynamic
+/// Newton tolerance (and 100× the static one); the quadratic convergence makes this one extra
+/// iteration.
+pub const ONLINE_NEWTON_TOLERANCE: f64 = 1e-13;
+
+/// Default of [`OnlineGeometry::flange_margin`] [m].
+pub const FLANGE_MARGIN: f64 = 2e-3;
+
+impl OnlineGeometry {
+    /// The search of `setup` with its centred rigid equilibrium (Appendix A, eq. A.6).
+    pub fn new(
+        setup: TrackSetup,
+        settings: SearchSettings,
+        material: ElasticMaterial,
+    ) -> Result<Self> {
+        let settings = SearchSettings {
+            concavity_ratio: settings.concavity_ratio.max(ONLINE_CONCAVITY_RATIO),
+            newton: NewtonSettings {
+                tolerance: settings.newton.tolerance.min(ONLINE_NEWTON_TOLERANCE),
+                ..settings.newton
+            },
+            ..settings
+        };
+        let mut ws = SearchWorkspace::default();
+        let e = equilibrium(&setup, 0.0, 0.0, 0.0, None, &settings, &mut ws)?;
+        let z_centre = Side::BOTH.map(|side| setup.wheel_pose(side, 0.0, e.z, e.roll, 0.0).z);
+        Ok(OnlineGeometry {
+            setup,
+            settings,
+            z_centre,
+            material,
+            flange_margin: FLANGE_MARGIN,
+            workspace: RefCell::new(ws),
+            failures: Cell::new(0),
+        })
+    }
+
+    /// Pose of the wheel on side `side_index` (0 left, 1 right) in its rail frame for the
+    /// relative kinematics `disp = [Δx, Δy, Δz, y_axle, ψ, φ]` of the law (global frame: y to the
+    /// left, z up; φ the wheelset roll θx). The geometry's track frame has y to the right and z
+    /// down, so its lateral position is −y_axle and its yaw −ψ; the roll (right side down) is θx.
+    /// The height is the centred one lowered by the contact point's approach −Δz (which already
+    /// holds the roll's lever arm e φ, linearised as in table mode).
+    pub fn pose(&self, side_index: usize, disp: &[f64; 6]) -> WheelPose {
+        let side = if side_index == 0 {
+            Side::Left
+        } else {
+            Side::Right
+        };
+        let mut p = self
+            .setup
+            .wheel_pose(side, -disp[3], 0.0, disp[5], -disp[4]);
+        p.z = self.z_centre[side_index] - disp[2];
+        p
+    }
+
+    /// Warm start of a wheel: the previous step's solution `prev`, its missing parts from the
+    /// table's prediction at the wheelset position (the flange from the nearest flange row within
+    /// ±[`Self::flange_margin`], thesis §4.3.2.1); always checked against the scan of each part
+    /// (`from_table` false) so that a jump is not missed.
+    pub fn warm_start(
+        &self,
+        table: &ContactTable,
+        side_index: usize,
+        prev: &OnlineWarm,
+        disp: &[f64; 6],
+    ) -> OnlineWarm {
+        let pred = table.warm_starts(&self.setup.wheel, -disp[3], -disp[4], self.flange_margin)
+            [side_index.min(1)];
+        OnlineWarm {
+            start: WarmStart {
+                tread: prev.start.tread.or(pred.tread),
+                flange: prev.start.flange.or(pred.flange),
+                from_table: false,
+            },
+        }
+    }
+}
+
+/// The contact points of one wheel found by the online law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OnlineContact {
+    /// Tread and flange candidates of [`search_wheel`].
+    pub contact: WheelContact,
+}
+
+impl OnlineContact {
+    /// The points in contact (up to two: tread, flange).
+    pub fn contacts(&self) -> impl Iterator<Item = &ContactPoint> {
+        self.contact.contacts()
+    }
+    /// Warm start of the next evaluation.
+    pub fn warm(&self) -> OnlineWarm {
+        OnlineWarm {
+            start: self.contact.warm_start(),
+        }
+    }
+}
+
+/// Warm start of the online law for one wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct OnlineWarm {
+    /// Tread and flange parts of [`search_wheel`].
+    pub start: WarmStart,
+}
+
+/// Smallest relative lateral curvature B of the online law as a fraction of the rolling one A
+/// (the geometry's own floor, [`crate::contact::geometry::elastic::MIN_B_OVER_A`], is 0.01).
+/// Near a conformal contact (S1002 hollow against the UIC60 crown, B → 0) Hertz is outside its
+/// validity and K_h, a function of the local curvature, changes by a factor of several over
+/// tenths of a millimetre of contact position, which itself moves by millimetres per micrometre
+/// of pose there: the dynamic Newton diverges. The floor keeps such patches at B/A ≥ 0.3.
+pub const ONLINE_MIN_B_OVER_A: f64 = 0.3;
+
+/// Hertz constants of a contact point of the online law: A = ½(κ_wx + κ_rx),
+/// B = ½(κ_wy + κ_ry) (eq. 4.32) floored at [`ONLINE_MIN_B_OVER_A`]·A.
+fn online_hertz(p: &ContactPoint, m: &ElasticMaterial) -> Result<HertzConstants> {
+    let c = &p.curvatures;
+    let a = 0.5 * (c.wheel_x + c.rail_x);
+    let b = (0.5 * (c.wheel_y + c.rail_y)).max(ONLINE_MIN_B_OVER_A * a);
+    HertzConstants::new(a, b, m.young, m.nu, "online contact search (Hertz)")
+}
+
+/// A loaded contact point of the online law.
+#[derive(Debug, Clone, Copy)]
+pub struct PointLoad {
+    /// Hertz constants from the point's curvatures (eqs. 4.32–4.40).
+    pub hertz: HertzConstants,
+    /// Normal force [N].
+    pub normal: f64,
+    /// Contact angle [rad].
+    pub angle: f64,
+}
+
+/// Why the online law could not be evaluated.
+pub type SearchFailure = String;
+
+/// The online law of one wheel: contact search at the wheel's pose from `warm`, each point's
+/// Hertz normal force `N = K_h δ^{3/2}` (eq. 4.39, K_h from its curvatures, eq. 4.40) and creep
+/// forces as in [`wheel_force`]; the forces of the (up to two) points are summed. The vertical
+/// approach reported is the tread candidate's (the deepest one without tread candidate),
+/// `δ_n / cos δ`; the angle is the one of the point with the largest normal force. Also returns
+/// the loaded points (tread, flange order of [`WheelContact::contacts`]).
+pub fn wheel_force_online(
+    d: &LawData,
+    g: &OnlineGeometry,
+    side_index: usize,
+    speed: f64,
+    disp: &[f64; 6],
+    vel: &[f64; 4],
+    warm: &OnlineWarm,
+) -> std::result::Result<(WheelForce, OnlineContact, [Option<PointLoad>; 2]), SearchFailure> {
+    let t0 = Instant::now();
+    let pose = g.pose(side_index, disp);
+    let c = search_wheel(
+        &g.setup.rail,
+        &g.setup.wheel,
+        &pose,
+        &warm.start,
+        &g.settings,
+        &mut g.workspace.borrow_mut(),
+    );
+    if c.status == SearchStatus::LostConvergence {
+        g.failures.set(g.failures.get() + 1);
+        d.search_time.set(d.search_time.get() + t0.elapsed());
+        return Err(format!(
+            "online contact search lost convergence (no convex solution and no concave overlap) \
+             at wheel pose y = {:.3} mm, z = {:.3} mm, roll = {:.3} mrad, yaw = {:.3} mrad",
+            pose.y * 1e3,
+            pose.z * 1e3,
+            pose.roll * 1e3,
+            pose.yaw * 1e3
+        ));
+    }
+    let mut out = WheelForce::default();
+    if let Some(p) = c.tread.as_ref().or(c.deepest()) {
+        out.approach = p.penetration / p.contact_angle.cos();
+        out.angle = p.contact_angle;
+    }
+    let c = OnlineContact { contact: c };
+    let mut loads: [Option<(PointLoad, f64)>; 2] = [None, None];
+    for (k, p) in c.contacts().enumerate().take(2) {
+        let hertz = online_hertz(p, &g.material).map_err(|e| e.to_string())?;
+        let (normal, _) = hertz.normal_force(p.penetration);
+        if normal > 0.0 {
+            let load = PointLoad {
+                hertz,
+                normal,
+                angle: p.contact_angle,
+            };
+            loads[k] = Some((load, p.rolling_radius));
+        }
+    }
+    d.search_time.set(d.search_time.get() + t0.elapsed());
+    let mut largest = 0.0;
+    for (l, radius) in loads.iter().flatten() {
+        let f = contact_force(
+            d, &l.hertz, side_index, speed, disp, vel, l.angle, *radius, l.normal,
+        );
+        for i in 0..3 {
+            out.f[i] += f[i];
+        }
+        out.normal += l.normal;
+        out.points += 1;
+        if l.normal > largest {
+            largest = l.normal;
+            out.angle = l.angle;
+        }
+        out.flag = out
+            .flag
+            .max(if l.angle.abs() > FLANGE_ANGLE { 2 } else { 1 });
+    }
+    Ok((out, c, loads.map(|l| l.map(|l| l.0))))
+}
+
+/// [`wheel_force_online`] with its derivatives with respect to `disp` (3 × 6, forward
+/// differences of the whole law, search included, each perturbed search warm-started from the
+/// unperturbed solution) and `vel` (3 × 4, the linear-theory damping of [`creep_damping`] summed
+/// over the points). Δx and Δy do not enter the law (zero columns).
+#[allow(clippy::type_complexity)]
+pub fn wheel_force_tangent_online(
+    d: &LawData,
+    g: &OnlineGeometry,
+    side_index: usize,
+    speed: f64,
+    disp: &[f64; 6],
+    vel: &[f64; 4],
+    warm: &OnlineWarm,
+) -> std::result::Result<(WheelForce, OnlineContact, [[f64; 6]; 3], [[f64; 4]; 3]), SearchFailure> {
+    let (f0, c0, loads) = wheel_force_online(d, g, side_index, speed, disp, vel, warm)?;
+    let mut kd = [[0.0; 6]; 3];
+    let mut kv = [[0.0; 4]; 3];
+    if f0.normal <= 0.0 {
+        return Ok((f0, c0, kd, kv));
+    }
+    // A concave point cannot be warm-started: search the perturbed poses fully then.
+    let concave = c0
+        .contact
+        .tread
+        .iter()
+        .chain(c0.contact.flange.iter())
+        .any(|p| p.method == SearchMethod::Concave);
+    let mut fd_warm = c0.warm();
+    fd_warm.start.from_table = !concave;
+    const HD: [f64; 6] = [1e-9, 1e-9, 1e-9, 1e-8, 1e-8, 1e-8];
+    for j in 2..6 {
+        let mut p = *disp;
+        p[j] += HD[j];
+        let (f1, _, _) = wheel_force_online(d, g, side_index, speed, &p, vel, &fd_warm)?;
+        for i in 0..3 {
+            kd[i][j] = (f1.f[i] - f0.f[i]) / HD[j];
+        }
+    }
+    for l in loads.iter().flatten() {
+        let k = point_creep_damping(d, &l.hertz, side_index, speed, l.normal, l.angle);
+        for i in 0..3 {
+            for j in 0..4 {
+                kv[i][j] += k[i][j];
+            }
+        }
+    }
+    Ok((f0, c0, kd, kv))
 }
 
 /// Table fields of side `side_index` (0 left, 1 right): (contact angle, rolling radius).
@@ -121,7 +465,7 @@ pub fn wheel_force(
     let roll = row[1];
     let (angle, radius) = side_fields(&row, side_index);
     let approach = rise + s * d.semi_spacing * roll - disp[2];
-    let (sa, ca) = angle.sin_cos();
+    let ca = angle.sin_cos().1;
     let pen = approach * ca;
     let (normal, _) = d.hertz.normal_force(pen);
     d.search_time.set(d.search_time.get() + t0.elapsed());
@@ -133,6 +477,33 @@ pub fn wheel_force(
     if normal <= 0.0 {
         return out;
     }
+    out.f = contact_force(
+        d, &d.hertz, side_index, speed, disp, vel, angle, radius, normal,
+    );
+    out.normal = normal;
+    out.flag = if angle.abs() > FLANGE_ANGLE { 2 } else { 1 };
+    out.points = 1;
+    out
+}
+
+/// Force on the wheel [N] of one contact point with normal force `normal` > 0, contact angle
+/// `angle` and rolling radius `radius`: the normal force along `n = (0, −s sin δ, cos δ)` and the
+/// creep forces (eqs. 4.42–4.43 linearised, patch from `hertz`, eq. 4.37) along `x` and
+/// `t_y = (0, cos δ, s sin δ)`.
+#[allow(clippy::too_many_arguments)]
+fn contact_force(
+    d: &LawData,
+    hertz: &HertzConstants,
+    side_index: usize,
+    speed: f64,
+    disp: &[f64],
+    vel: &[f64; 4],
+    angle: f64,
+    radius: f64,
+    normal: f64,
+) -> [f64; 3] {
+    let s = if side_index == 0 { 1.0 } else { -1.0 };
+    let (sa, ca) = angle.sin_cos();
     let n = [0.0, -s * sa, ca];
     let ty = [0.0, ca, s * sa];
     let mut f = [normal * n[0], normal * n[1], normal * n[2]];
@@ -143,7 +514,7 @@ pub fn wheel_force(
         let xi = (vel[0] - speed * (radius - rc) / rc) / v_eff;
         let eta = ((vel[1] - speed * disp[4]) * ca + vel[2] * s * sa) / v_eff;
         let phi = (-s * speed * sa / radius + vel[3] * ca) / v_eff;
-        let patch = d.hertz.patch(normal);
+        let patch = hertz.patch(normal);
         let c = d.creep.forces(&CreepInput {
             a: patch.a,
             b: patch.b,
@@ -160,10 +531,7 @@ pub fn wheel_force(
         f[2] += c.fy * ty[2];
         d.creep_time.set(d.creep_time.get() + t1.elapsed());
     }
-    out.f = f;
-    out.normal = normal;
-    out.flag = if angle.abs() > FLANGE_ANGLE { 2 } else { 1 };
-    out
+    f
 }
 
 /// Tangent of the creep force with respect to `vel` (3 × 4) from Kalker's linear theory
@@ -174,13 +542,26 @@ pub fn wheel_force(
 /// zero creepage, where forward differences give the slope along the difference step instead of
 /// along the motion (an inconsistent tangent that let sub-tolerance Newton errors grow step by step).
 pub fn creep_damping(d: &LawData, side_index: usize, speed: f64, f: &WheelForce) -> [[f64; 4]; 3] {
+    point_creep_damping(d, &d.hertz, side_index, speed, f.normal, f.angle)
+}
+
+/// [`creep_damping`] of one contact point (normal force `normal`, contact angle `angle`, Hertz
+/// constants `hertz`).
+fn point_creep_damping(
+    d: &LawData,
+    hertz: &HertzConstants,
+    side_index: usize,
+    speed: f64,
+    normal: f64,
+    angle: f64,
+) -> [[f64; 4]; 3] {
     let mut kv = [[0.0; 4]; 3];
-    if !d.creep_on || f.normal <= 0.0 {
+    if !d.creep_on || normal <= 0.0 {
         return kv;
     }
     let s = if side_index == 0 { 1.0 } else { -1.0 };
-    let (sa, ca) = f.angle.sin_cos();
-    let patch = d.hertz.patch(f.normal);
+    let (sa, ca) = angle.sin_cos();
+    let patch = hertz.patch(normal);
     let (a, b) = (patch.a, patch.b);
     if !(a > 0.0 && b > 0.0) {
         return kv;
@@ -237,7 +618,6 @@ pub fn wheel_force_tangent(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::geometry::ContactTable;
     use crate::contact::mechanics::linear::KalkerLinear;
     use crate::scenario::Scenario;
 
@@ -248,32 +628,16 @@ mod tests {
     fn linear_theory_damping_is_the_velocity_tangent_of_the_linear_law() {
         let s = Scenario::builtin();
         let g = &s.contact.geometry;
-        let table = ContactTable::build(
-            &g.setup().unwrap(),
-            -0.012,
-            0.012,
-            1e-4,
-            &[],
-            &g.search_settings(),
-        )
-        .unwrap();
+        let table = g.table(0.012, 1e-4).unwrap();
         let hertz = HertzConstants::new(1.0 / 0.43, 1.0 / 0.3, 210e9, 0.28, "test").unwrap();
-        let mut row = [0.0; FIELDS];
-        table.interpolate(0.0, 0.0, &mut row);
-        let law = LawData {
-            table: &table,
+        let law = LawData::with_table(
+            &table,
             hertz,
-            creep: &KalkerLinear,
-            g: 82e9,
-            nu: 0.28,
-            mu: 0.3,
-            v_reg: 0.1,
-            semi_spacing: 0.75,
-            r_centre: [row[5], row[9]],
-            creep_on: true,
-            search_time: Default::default(),
-            creep_time: Default::default(),
-        };
+            &KalkerLinear,
+            [82e9, 0.28, 0.3, 0.1],
+            0.75,
+            None,
+        );
         for (side, speed, y) in [(0, 97.0, 0.003), (1, 97.0, -0.002), (0, 0.0, 0.0)] {
             let disp = [0.0, 0.0, -5e-5, y, 1e-3];
             let vel = [1e-3, 2e-3, -1e-3, 1e-2];

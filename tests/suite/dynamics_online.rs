@@ -1,0 +1,245 @@
+//! Contact search mode `online` of the dynamics (issue 10): the wheel law from the online search
+//! (thesis §4.3.2, up to two points per wheel) against the table law (Appendix A), flange contact,
+//! a short passage in both modes and the `railsafe run` option.
+
+use railsafe::contact::geometry::{ContactTable, ElasticMaterial};
+use railsafe::contact::mechanics::hertz::HertzConstants;
+use railsafe::contact::mechanics::linear::KalkerLinear;
+use railsafe::dynamics::direct::simulate_full;
+use railsafe::dynamics::direct::wheel_law::{
+    smooth_row, wheel_force, wheel_force_online, LawData, OnlineGeometry, OnlineWarm,
+};
+use railsafe::dynamics::history::RunOptions;
+use railsafe::scenario::solver::{ContactSearch, TrackKind};
+use railsafe::scenario::Scenario;
+use std::process::Command;
+
+/// Table and online laws of the built-in geometry, creep off (normal forces only).
+fn laws(table: &ContactTable) -> (LawData<'_>, LawData<'_>) {
+    let s = Scenario::builtin();
+    let g = &s.contact.geometry;
+    let make = |online| {
+        let mut law = LawData::with_table(
+            table,
+            HertzConstants::new(1.0 / 0.43, 1.0 / 0.3, 210e9, 0.28, "test").unwrap(),
+            &KalkerLinear,
+            [82e9, 0.28, 0.3, 0.1],
+            0.75,
+            online,
+        );
+        law.creep_on = false;
+        law
+    };
+    let online = OnlineGeometry::new(
+        g.setup().unwrap(),
+        g.search_settings(),
+        ElasticMaterial::from_shear(82e9, 0.28),
+    )
+    .unwrap();
+    (make(None), make(Some(online)))
+}
+
+fn table() -> ContactTable {
+    let s = Scenario::builtin();
+    let g = &s.contact.geometry;
+    g.table(0.012, 1e-4).unwrap()
+}
+
+/// Relative kinematics `[Δx, Δy, Δz, y_axle, ψ, φ]` of the wheel on `side` with the rigid
+/// wheelset of the table at lateral position `y_axle` (dynamics frame, y to the left) lowered by
+/// `approach` [m]: Δz = R + s e φ − approach, roll φ of the table.
+fn disp_at(table: &ContactTable, side: usize, y_axle: f64, approach: f64) -> [f64; 6] {
+    let row = smooth_row(table, -y_axle);
+    let s = if side == 0 { 1.0 } else { -1.0 };
+    [
+        0.0,
+        0.0,
+        row[0] + s * 0.75 * row[1] - approach,
+        y_axle,
+        0.0,
+        row[1],
+    ]
+}
+
+// Single tread contact (wheelset within ±3 mm of the centre, 50 µm vertical approach): the online
+// law finds one loaded tread point whose contact angle is the table's within 5 mrad and whose
+// vertical approach is the table's within 3 µm (the table is the rigid wheelset's contact,
+// interpolated in y; the search is exact at the pose). The normal forces differ by the Hertz
+// constants only: table mode uses fixed curvatures (wheel radius, 300 mm rail crown), the online
+// law the local ones of eq. (4.32), so they agree in sign and order (ratio 0.3–3), not in value.
+#[test]
+fn online_law_agrees_with_table_on_the_tread() {
+    let t = table();
+    let (tab, onl) = laws(&t);
+    let g = onl.online.as_ref().unwrap();
+    for side in [0, 1] {
+        for y in [-3e-3, -1e-3, 0.0, 0.5e-3, 2e-3] {
+            let d6 = disp_at(&t, side, y, 5e-5);
+            let d5 = [d6[0], d6[1], d6[2], d6[3], d6[4]];
+            let ft = wheel_force(&tab, side, 0.0, &d5, &[0.0; 4]);
+            let (fo, c, _) =
+                wheel_force_online(&onl, g, side, 0.0, &d6, &[0.0; 4], &OnlineWarm::default())
+                    .unwrap();
+            eprintln!(
+                "side {side} y {:.1} mm: table angle {:.4} N {:.0}, online angle {:.4} N {:.0} approach {:.2e} points {}",
+                y * 1e3,
+                ft.angle,
+                ft.normal,
+                fo.angle,
+                fo.normal,
+                fo.approach,
+                fo.points
+            );
+            assert_eq!(fo.points, 1, "side {side} y {y}");
+            assert_eq!(fo.flag, 1);
+            assert_eq!(c.contacts().count(), 1);
+            assert!((fo.angle - ft.angle).abs() < 5e-3, "side {side} y {y}");
+            assert!((fo.approach - 5e-5).abs() < 3e-6, "side {side} y {y}");
+            let ratio = fo.normal / ft.normal;
+            assert!((0.3..3.0).contains(&ratio), "{ratio}");
+            // the lateral/vertical force ratio is −s tan δ in both modes
+            let s = if side == 0 { 1.0 } else { -1.0 };
+            assert!((fo.f[1] / fo.f[2] + s * fo.angle.tan()).abs() < 1e-9);
+        }
+    }
+}
+
+// A wheelset pushed 6.4 mm to the left (the left flange past the flange jump at ≈ 6.3 mm of the
+// S1002/UIC60 pair, rigid table position) and lowered by 0.3 mm: the left wheel's load is on its
+// flange (contact angle ≈ 1.22 rad, flag 2) with a lateral force towards the track centre larger
+// than twice its vertical force, while at 6.0 mm it is still on the flange root (angle ≈ 0.40,
+// flag 2 by the angle, lateral force below the vertical one). With the tread lifted (the rigid
+// wheelset rolls and rises on the flange) the tread candidate carries no load at these poses.
+#[test]
+fn flange_contact_gives_a_large_lateral_force() {
+    let t = table();
+    let (tab, onl) = laws(&t);
+    let g = onl.online.as_ref().unwrap();
+    let at = |y: f64| {
+        let d6 = disp_at(&t, 0, y, 3e-4);
+        let (fo, c, _) =
+            wheel_force_online(&onl, g, 0, 0.0, &d6, &[0.0; 4], &OnlineWarm::default()).unwrap();
+        eprintln!(
+            "y {y}: {fo:?}\n  tread {:?}\n  flange {:?}",
+            c.contact
+                .tread
+                .map(|p| (p.s_wheel, p.penetration, p.contact_angle)),
+            c.contact
+                .flange
+                .map(|p| (p.s_wheel, p.penetration, p.contact_angle))
+        );
+        (fo, c, d6)
+    };
+    let (fo, c, d6) = at(6.4e-3);
+    assert_eq!(fo.flag, 2);
+    assert!(fo.points >= 1);
+    let flange = c.contact.flange.expect("flange point");
+    assert!(flange.in_contact() && flange.contact_angle > 1.0);
+    // left wheel: towards the centre is −y
+    assert!(fo.f[1] < -2.0 * fo.f[2], "{:?}", fo.f);
+    let d5 = [d6[0], d6[1], d6[2], d6[3], d6[4]];
+    let ft = wheel_force(&tab, 0, 0.0, &d5, &[0.0; 4]);
+    assert_eq!((ft.points, ft.flag), (1, 2));
+    let (root, _, _) = at(6.0e-3);
+    assert_eq!(root.flag, 2);
+    assert!(root.f[1] < 0.0 && -root.f[1] < root.f[2], "{:?}", root.f);
+}
+
+fn rigid_short(mode: ContactSearch, duration_s: f64) -> Scenario {
+    let mut s = Scenario::builtin();
+    s.structure.viaduct.spans = 3;
+    s.train.cars = 1;
+    s.excitation.seismic.enabled = false;
+    s.excitation.irregularity.enabled = false;
+    s.solver.track = TrackKind::Rigid;
+    s.solver.duration_s = Some(duration_s);
+    s.solver.contact_search = mode;
+    s
+}
+
+// One car on a rigid track without irregularities for 0.2 s at 200 km/h in both modes: every wheel
+// carries its static load within 0.5 % (at rest and while running, no excitation) in both, the
+// modes' wheel loads agree within 0.5 % of the static load, lateral forces stay below 2 kN, no
+// contact search fails, and the summary names the mode.
+#[test]
+fn rigid_track_passage_agrees_between_modes() {
+    let opt = RunOptions {
+        speed_kmh: 200.0,
+        no_earthquake: true,
+        ..Default::default()
+    };
+    let tab = simulate_full(&rigid_short(ContactSearch::Table, 0.2), &opt, false).unwrap();
+    let onl = simulate_full(&rigid_short(ContactSearch::Online, 0.2), &opt, false).unwrap();
+    assert!(onl.summary.failure.is_none(), "{:?}", onl.summary.failure);
+    assert_eq!(onl.summary.contact_search, "online");
+    assert_eq!(tab.summary.contact_search, "table");
+    assert_eq!(onl.summary.contact_search_failures, 0);
+    for (wt, wo) in tab.history.wheels.iter().zip(&onl.history.wheels) {
+        let q0 = wt.static_load_n;
+        for (qt, qo) in wt.q_n.iter().zip(&wo.q_n) {
+            assert!(
+                (qt - q0).abs() < 5e-3 * q0,
+                "{} table {qt} vs {q0}",
+                wt.name()
+            );
+            assert!(
+                (qo - q0).abs() < 5e-3 * q0,
+                "{} online {qo} vs {q0}",
+                wo.name()
+            );
+        }
+        assert!(wo.y_n.iter().all(|y| y.abs() < 2e3), "{}", wo.name());
+        assert!(wo.contact.iter().all(|&c| c == 1), "{}", wo.name());
+    }
+}
+
+// `railsafe run --contact-search online` runs and records the mode; the scenario key
+// `solver.contact_search` rejects an unknown mode with an error naming the key.
+#[test]
+fn cli_run_accepts_the_contact_search_mode() {
+    let dir = std::env::temp_dir().join(format!("railsafe_online_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scen = dir.join("s.toml");
+    std::fs::write(
+        &scen,
+        "[train]\ncars = 1\n[excitation.seismic]\nenabled = false\n\
+         [excitation.irregularity]\nenabled = false\n\
+         [solver]\ntrack = \"rigid\"\nduration_s = 0.02\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let st = Command::new(env!("CARGO_BIN_EXE_railsafe"))
+        .args([
+            "run",
+            scen.to_str().unwrap(),
+            "--quiet",
+            "--contact-search",
+            "online",
+        ])
+        .args(["--speed-kmh", "100", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(
+        summary.contains("\"contact_search\": \"online\""),
+        "{summary}"
+    );
+
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[solver]\ncontact_search = \"bogus\"\n").unwrap();
+    let st = Command::new(env!("CARGO_BIN_EXE_railsafe"))
+        .args(["run", bad.to_str().unwrap(), "--quiet", "--out"])
+        .arg(dir.join("out_bad"))
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+    let err = String::from_utf8_lossy(&st.stderr);
+    assert!(err.contains("contact_search"), "{err}");
+    assert!(err.contains("online"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
