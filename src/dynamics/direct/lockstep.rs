@@ -153,7 +153,7 @@ pub fn simulate_lockstep(
         .par_iter()
         .map(|o| {
             let p = build(scenario, o)?;
-            let law = law_data(scenario, &p, &table, hertz, creep_ref);
+            let law = law_data(scenario, &p, &table, hertz, creep_ref)?;
             let mut coupling = coupling_of(&p);
             let (state, _) = start_state(scenario, o, &p, &mut coupling, &law)?;
             // a realisation whose matrices differ from the batch's (in any bit) runs alone

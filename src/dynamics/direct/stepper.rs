@@ -437,12 +437,19 @@ impl CoupledStep {
         let total = start.elapsed();
         timers.nonlinear_eval += nl_time.get();
         timers.coupled_solve += total.saturating_sub(nl_time.get());
-        res.map_err(|f| StepFailure {
+        let iterations = res.map_err(|f| StepFailure {
             t: t1,
             worst: f.worst,
             residual: f.residual,
-            message: f.message,
-        })
+            // a contact-search failure (online mode) names its wheel
+            message: match coupling.search_failure.take() {
+                Some(m) => format!("{m} ({})", f.message),
+                None => f.message,
+            },
+        })?;
+        // online mode: the converged contact branches are the next step's start
+        coupling.accept();
+        Ok(iterations)
     }
 
     /// S and the correction load −(1+α) f at S of the converged coupling forces f.
