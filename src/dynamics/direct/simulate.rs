@@ -159,9 +159,11 @@ pub(super) fn law_inputs(
     let table = g.table(sol.table_half_range_m, sol.table_step_m)?;
     let c = &scenario.contact.creep;
     let young = 2.0 * c.g_pa * (1.0 + c.nu);
+    // A = ½(1/R_wx + 1/R_rx), B = ½(1/R_wy + 1/R_ry) (eq. 4.32): the rail is straight along x and
+    // the table mode takes the wheel as straight across (conical tread), so A = ½/r, B = ½/R_crown.
     let hertz = HertzConstants::new(
-        1.0 / wheel_radius,
-        1.0 / sol.rail_crown_radius_m,
+        0.5 / wheel_radius,
+        0.5 / sol.rail_crown_radius_m,
         young,
         c.nu,
         "solver.rail_crown_radius_m",

@@ -629,7 +629,7 @@ mod tests {
         let s = Scenario::builtin();
         let g = &s.contact.geometry;
         let table = g.table(0.012, 1e-4).unwrap();
-        let hertz = HertzConstants::new(1.0 / 0.43, 1.0 / 0.3, 210e9, 0.28, "test").unwrap();
+        let hertz = HertzConstants::new(0.5 / 0.43, 0.5 / 0.3, 210e9, 0.28, "test").unwrap();
         let law = LawData::with_table(
             &table,
             hertz,
