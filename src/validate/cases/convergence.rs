@@ -3,8 +3,9 @@
 //! count) at 350 km/h, run with Δt and Δt/2: the peak contact forces while the train is on the
 //! bridge (max Q, min Q, max |Y| over all wheels) change by less than 3 % (issue 10).
 //!
-//! Known failure, min Q. Measured (Δt, Δt/2, Δt/4): max Q 75.74, 76.06, 75.62 kN (0.4 %);
-//! max |Y| 4.198, 4.160, 4.163 kN (0.9 %); min Q 19.37, 20.82, 20.92 kN (−7.0 %). On the first
+//! Known failure, min Q. Measured (Δt vs Δt/2): max Q 75.80 vs 76.19 kN (0.5 %), max |Y| 3.83 vs
+//! 3.90 kN (1.7 %), min Q 19.27 vs 20.86 kN (−7.6 %); before the table-mode Hertz constants got
+//! the ½ of eq. 4.32 (Δt, Δt/2, Δt/4): min Q 19.37, 20.82, 20.92 kN. On the first
 //! three spans alone: min Q 27.78, 28.99, 28.90, 28.88 kN (Δt/8; −4.2 %), max |Y| 3.44, 3.32, 3.34,
 //! 3.34 kN (3.5 %), the same with Polach (27.76 … 28.87 kN; 3.40, 3.28 kN). The minimum is a wheel
 //! unloading just past a deck joint, where the rail kinks over the simply supported span ends (it
