@@ -40,6 +40,10 @@ pub struct Args {
     /// (both methods: keep the finished runs in DIR and run only the missing ones).
     #[command(flatten)]
     pub ensemble: crate::ensemble::study::MonteCarloFlags,
+    /// Monte Carlo engine: independent (each realisation on its own, rayon over realisations) or
+    /// lockstep (the realisations of a batch stepped together; bit-identical results).
+    #[arg(long, default_value = "independent", value_parser = ["independent", "lockstep"])]
+    pub engine: String,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -108,11 +112,21 @@ fn monte_carlo(scenario: &Scenario, a: &Args) -> Result<()> {
         scenario.safety.preset = Preset::parse(p, "--safety-preset")?;
     }
     let scenario = &scenario;
-    // the rows of a batch in lockstep (issue 8): the same rows as independent runs, faster
-    let engine = crate::ensemble::Lockstep::new();
+    // Both engines give bit-identical rows. Independent is the default: measured on the default
+    // scenario (30 spans, 350 km/h, PGA 2.5 m/s², 2 threads, `bench lockstep --realisations 4
+    // --independent 2`), lockstep took 0.67× the throughput by wall time (0.93× by CPU time):
+    // Newton dominates and failed batch steps are retaken alone.
+    let lockstep = crate::ensemble::Lockstep::new();
+    let direct = study::default_engine()?;
+    let independent = crate::ensemble::Regenerating(direct.as_ref());
+    let engine: &dyn crate::ensemble::EnsembleEngine = if a.engine == "lockstep" {
+        &lockstep
+    } else {
+        &independent
+    };
     let s = crate::ensemble::study::run_monte_carlo(
         scenario,
-        &engine,
+        engine,
         &crate::safety::ensemble_values,
         &a.ensemble,
         &a.out,
