@@ -361,9 +361,13 @@ fn krylov_step(
             out[j] = v[j] - (d[1][0] * u0 + d[1][1] * u1);
         }
     };
+    // gather/scatter buffers of one line, allocated once per Newton step (not per GMRES iteration)
+    let longest = lines.iter().map(Vec::len).max().unwrap_or(0);
+    let (mut buf_in, mut buf_out) = (
+        Vec::with_capacity(2 * longest),
+        Vec::with_capacity(2 * longest),
+    );
     let precondition = |v: &[f64], out: &mut [f64]| {
-        let mut buf_in = Vec::new();
-        let mut buf_out = Vec::new();
         for (line, lu) in lines.iter().zip(&factors) {
             buf_in.clear();
             buf_in.extend(line.iter().flat_map(|&a| [v[2 * a], v[2 * a + 1]]));
