@@ -17,6 +17,20 @@ pub enum ContactSearch {
     Online,
 }
 
+/// Velocity tangent of the creep forces in the Newton matrix of a step (`[solver] creep_tangent`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CreepTangent {
+    /// The creep model's own Jacobian ∂F/∂(ξ, η, φ) (`CreepModel::jacobian`) chained with the
+    /// creepages' velocity derivatives: the consistent tangent, so Newton converges quadratically
+    /// also where the creep forces saturate (default).
+    #[default]
+    Consistent,
+    /// Kalker's linear-theory damping at the current normal force, as the thesis keeps it
+    /// (§4.6.1.3): a modified Newton method that converges linearly once the creep saturates.
+    Linear,
+}
+
 /// What the train runs on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -55,6 +69,10 @@ pub struct SolverConfig {
     /// interpolation) or "online" (contact search at each Newton iteration, up to two points per
     /// wheel); see [`ContactSearch`].
     pub contact_search: ContactSearch,
+    /// Velocity tangent of the creep forces in the Newton matrix: "consistent" (default, the creep
+    /// model's Jacobian) or "linear" (Kalker's linear-theory damping, thesis §4.6.1.3); see
+    /// [`CreepTangent`]. Converged results agree within the Newton tolerance.
+    pub creep_tangent: CreepTangent,
     /// Lateral half-range of the contact lookup table [m]; default 0.012 (beyond flange contact).
     pub table_half_range_m: f64,
     /// Lateral step of the contact lookup table [m]; default 0.0001.
@@ -94,6 +112,7 @@ impl Default for SolverConfig {
             track: TrackKind::Viaduct,
             duration_s: None,
             contact_search: ContactSearch::Table,
+            creep_tangent: CreepTangent::Consistent,
             table_half_range_m: 0.012,
             table_step_m: 1e-4,
             output_every: 1,

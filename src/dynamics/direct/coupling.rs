@@ -66,6 +66,8 @@ pub struct TrainCoupling {
     maps: Vec<WheelMap>,
     /// Last evaluated force of each wheel.
     pub last: Vec<WheelForce>,
+    /// The wheel forces of the last accepted state ([`Self::accept`]; empty before the first).
+    accepted: Vec<WheelForce>,
     /// Extra stiffness on the diagonal of S (static regularisation), by coupled index.
     pub diag_extra: Vec<f64>,
     /// Dead-load displacement of the structure (n; None = zero): the track is levelled after
@@ -140,6 +142,7 @@ impl TrainCoupling {
             slot: vec![u32::MAX; n],
             maps: vec![WheelMap::default(); nw],
             last: vec![WheelForce::default(); nw],
+            accepted: Vec::new(),
             diag_extra: Vec::new(),
             rail_reference: None,
             rigid_offset: 0.0,
@@ -240,6 +243,30 @@ impl TrainCoupling {
             map(&w.roll, 1.0, &mut m.roll);
             m.offset = [0.0, -lat, -vert, -lat, 0.0];
             m.element = p.element;
+        }
+    }
+
+    /// The coupling forces at the coupled DOFs (indexed like [`Self::dofs`]) of the wheel forces
+    /// of the last accepted state (of the last evaluation before any), distributed with the
+    /// current wheel maps: the previous step's converged forces at the new wheel positions
+    /// (Newton's start; a retried step starts from the same forces as its first try).
+    pub fn last_forces_at_set(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.resize(self.dofs.len(), 0.0);
+        let forces = if self.accepted.is_empty() {
+            &self.last
+        } else {
+            &self.accepted
+        };
+        for (m, f) in self.maps.iter().zip(forces) {
+            if f.normal <= 0.0 {
+                continue;
+            }
+            for (a, ta) in m.disp[..3].iter().enumerate() {
+                for &(k, ck) in ta {
+                    out[k] -= ck * f.f[a];
+                }
+            }
         }
     }
 
@@ -344,6 +371,7 @@ impl TrainCoupling {
     /// Online mode: takes the last evaluation's contact points as the warm starts of the next
     /// evaluations (call after a converged step or static state); no effect in table mode.
     pub fn accept(&mut self) {
+        self.accepted.clone_from(&self.last);
         for (w, c) in self.warm.iter_mut().zip(&self.contacts) {
             *w = c.map(|c| c.warm()).unwrap_or_default();
         }

@@ -13,7 +13,7 @@ use crate::dynamics::hht::FastLu;
 /// Relative convergence test: the last correction must also be below this fraction of the total
 /// correction from the initial guess. The absolute tolerance alone accepts the first iterate
 /// whenever the whole motion of a step is below it (a train at rest): with the modified tangent
-/// (linear-theory damping, §4.6.1.3) that iterate carries the explicit predictor's error, which
+/// (linear-theory damping, §4.6.1.3, `creep_tangent = "linear"`) that iterate carries the explicit predictor's error, which
 /// under the stiff low-speed creep damping grows ×20 per step up to the tolerance level and then
 /// random-walks (rest drift 2e-8 m over 10 s; 6e-13 m with this test).
 pub const STEP_RELATIVE: f64 = 1e-4;

@@ -219,14 +219,16 @@ pub(super) fn law_data<'a>(
         }
     };
     let c = &scenario.contact.creep;
-    Ok(LawData::with_table(
+    let mut law = LawData::with_table(
         table,
         hertz,
         creep,
         [c.g_pa, c.nu, c.mu, c.v_reg_m_s],
         p.params.contact_semi_spacing,
         online,
-    ))
+    );
+    law.creep_tangent = scenario.solver.creep_tangent;
+    Ok(law)
 }
 
 /// The wheels of a passage coupled to its track and irregularities.

@@ -400,18 +400,33 @@ impl CoupledStep {
                 message: format!("non-finite predicted displacement at equation {}", dofs[k]),
             });
         }
-        let half_minus_beta = 0.5 - 1.0 / (c.a_u * c.dt * c.dt);
+        let opa = c.one_plus_alpha;
+        // Start: the linear response to the previous step's contact forces at the new wheel
+        // positions, u = u₀ − (1+α) Z f_prev (the rail under an arriving wheel deflects within a
+        // step or two, which an extrapolation from the rail's own motion misses by ~0.3 mm);
+        // the Newmark constant-acceleration extrapolation where those forces are not finite.
+        coupling.last_forces_at_set(&mut self.fs);
         let (u0s, us, prev, vs) = (&self.u0s, &mut self.us, &mut self.prev, &mut self.vs);
         us.clear();
-        us.extend(
-            dofs.iter()
-                .map(|&d| st.u[d] + c.dt * st.v[d] + c.dt * c.dt * half_minus_beta * st.a[d]),
-        );
+        if self.fs.iter().all(|f| f.is_finite()) {
+            us.extend(u0s.iter().enumerate().map(|(i, &u0)| {
+                let zf: f64 = self.z[i * s..(i + 1) * s]
+                    .iter()
+                    .zip(&self.fs)
+                    .map(|(a, b)| a * b)
+                    .sum();
+                u0 - opa * zf
+            }));
+        } else {
+            us.extend(
+                dofs.iter()
+                    .map(|&d| st.u[d] + c.dt * st.v[d] + 0.5 * c.dt * c.dt * st.a[d]),
+            );
+        }
         prev.clear();
         prev.extend(dofs.iter().map(|&d| (st.u[d], st.v[d], st.a[d])));
         vs.clear();
         vs.resize(s, 0.0);
-        let opa = c.one_plus_alpha;
         let nl_time = std::cell::Cell::new(std::time::Duration::ZERO);
         let start = Instant::now();
         let mut eval = |u: &[f64], out: &mut CoupledEval| {

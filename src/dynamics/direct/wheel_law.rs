@@ -16,6 +16,13 @@
 //! `ξ = (Δẋ − V Δr/r_c)/V`, `η = ((Δẏ − Vψ) cos δ + Δż s sin δ)/V`, `φ = (−s V sin δ / r + ψ̇ cos δ)/V`
 //! (V regularised), with the creep forces along `x` and `t_y = (0, cos δ, s sin δ)`. The spin moment
 //! is not applied (small).
+//!
+//! Newton tangent: displacement derivatives by forward differences of the whole law; velocity
+//! derivatives from the creep model's Jacobian (`[solver] creep_tangent = "consistent"`, default) or
+//! Kalker's linear-theory damping (`"linear"`, the thesis' choice, §4.6.1.3). Measured on
+//! `railsafe bench step` (default scenario, 350 km/h): mean Newton iterations per step 8.77 with the
+//! linear-theory damping, 6.05 with the consistent tangent, 4.75 with it and the force-based start
+//! of the step (`CoupledStep::newton`).
 
 use crate::contact::creep_model::{CreepInput, CreepModel};
 use crate::contact::geometry::convex::NewtonSettings;
@@ -27,6 +34,7 @@ use crate::contact::geometry::{
 use crate::contact::mechanics::hertz::HertzConstants;
 use crate::contact::mechanics::kalker_coefficients::kalker;
 use crate::error::Result;
+pub use crate::scenario::solver::CreepTangent;
 use std::cell::{Cell, RefCell};
 use std::time::{Duration, Instant};
 
@@ -76,6 +84,8 @@ pub struct LawData<'a> {
     pub creep_time: Cell<Duration>,
     /// Online contact search (`[solver] contact_search = "online"`); None (default) = table mode.
     pub online: Option<OnlineGeometry>,
+    /// Velocity tangent of the creep forces in the Newton matrix (`[solver] creep_tangent`).
+    pub creep_tangent: CreepTangent,
 }
 
 impl<'a> LawData<'a> {
@@ -106,6 +116,7 @@ impl<'a> LawData<'a> {
             search_time: Default::default(),
             creep_time: Default::default(),
             online,
+            creep_tangent: CreepTangent::default(),
         }
     }
 }
@@ -279,6 +290,8 @@ pub struct PointLoad {
     pub normal: f64,
     /// Contact angle [rad].
     pub angle: f64,
+    /// Rolling radius [m].
+    pub radius: f64,
 }
 
 /// Why the online law could not be evaluated.
@@ -327,7 +340,7 @@ pub fn wheel_force_online(
         out.angle = p.contact_angle;
     }
     let c = OnlineContact { contact: c };
-    let mut loads: [Option<(PointLoad, f64)>; 2] = [None, None];
+    let mut loads: [Option<PointLoad>; 2] = [None, None];
     for (k, p) in c.contacts().enumerate().take(2) {
         let hertz = online_hertz(p, &g.material).map_err(|e| e.to_string())?;
         let (normal, _) = hertz.normal_force(p.penetration);
@@ -336,15 +349,16 @@ pub fn wheel_force_online(
                 hertz,
                 normal,
                 angle: p.contact_angle,
+                radius: p.rolling_radius,
             };
-            loads[k] = Some((load, p.rolling_radius));
+            loads[k] = Some(load);
         }
     }
     d.search_time.set(d.search_time.get() + t0.elapsed());
     let mut largest = 0.0;
-    for (l, radius) in loads.iter().flatten() {
+    for l in loads.iter().flatten() {
         let f = contact_force(
-            d, &l.hertz, side_index, speed, disp, vel, l.angle, *radius, l.normal,
+            d, &l.hertz, side_index, speed, disp, vel, l.angle, l.radius, l.normal,
         );
         for i in 0..3 {
             out.f[i] += f[i];
@@ -359,13 +373,13 @@ pub fn wheel_force_online(
             .flag
             .max(if l.angle.abs() > FLANGE_ANGLE { 2 } else { 1 });
     }
-    Ok((out, c, loads.map(|l| l.map(|l| l.0))))
+    Ok((out, c, loads))
 }
 
 /// [`wheel_force_online`] with its derivatives with respect to `disp` (3 × 6, forward
 /// differences of the whole law, search included, each perturbed search warm-started from the
-/// unperturbed solution) and `vel` (3 × 4, the linear-theory damping of [`creep_damping`] summed
-/// over the points). Δx and Δy do not enter the law (zero columns).
+/// unperturbed solution) and `vel` (3 × 4, the velocity tangent of `[solver] creep_tangent`
+/// summed over the points). Δx and Δy do not enter the law (zero columns).
 #[allow(clippy::type_complexity)]
 pub fn wheel_force_tangent_online(
     d: &LawData,
@@ -401,7 +415,7 @@ pub fn wheel_force_tangent_online(
         }
     }
     for l in loads.iter().flatten() {
-        let k = point_creep_damping(d, &l.hertz, side_index, speed, l.normal, l.angle);
+        let k = point_creep_tangent(d, &l.hertz, side_index, speed, disp, vel, l);
         for i in 0..3 {
             for j in 0..4 {
                 kv[i][j] += k[i][j];
@@ -449,6 +463,16 @@ pub fn smooth_row(t: &ContactTable, y: f64) -> [f64; FIELDS] {
     out
 }
 
+/// Table geometry of a wheel: ((contact angle, rolling radius), vertical approach δ_v) at the
+/// axle's lateral position (module doc).
+fn table_point(d: &LawData, side_index: usize, disp: &[f64; 5]) -> ((f64, f64), f64) {
+    let s = if side_index == 0 { 1.0 } else { -1.0 };
+    // table y is positive towards the right rail
+    let row = smooth_row(d.table, -disp[3]);
+    let approach = row[0] + s * d.semi_spacing * row[1] - disp[2];
+    (side_fields(&row, side_index), approach)
+}
+
 /// Evaluates the law for a wheel on side `side_index` (0 left, s = +1; 1 right, s = −1) at speed `speed`.
 pub fn wheel_force(
     d: &LawData,
@@ -457,14 +481,8 @@ pub fn wheel_force(
     disp: &[f64; 5],
     vel: &[f64; 4],
 ) -> WheelForce {
-    let s = if side_index == 0 { 1.0 } else { -1.0 };
     let t0 = Instant::now();
-    // table y is positive towards the right rail
-    let row = smooth_row(d.table, -disp[3]);
-    let rise = row[0];
-    let roll = row[1];
-    let (angle, radius) = side_fields(&row, side_index);
-    let approach = rise + s * d.semi_spacing * roll - disp[2];
+    let ((angle, radius), approach) = table_point(d, side_index, disp);
     let ca = angle.sin_cos().1;
     let pen = approach * ca;
     let (normal, _) = d.hertz.normal_force(pen);
@@ -509,29 +527,98 @@ fn contact_force(
     let mut f = [normal * n[0], normal * n[1], normal * n[2]];
     if d.creep_on {
         let t1 = Instant::now();
-        let v_eff = (speed * speed + d.v_reg * d.v_reg).sqrt();
-        let rc = d.r_centre[side_index];
-        let xi = (vel[0] - speed * (radius - rc) / rc) / v_eff;
-        let eta = ((vel[1] - speed * disp[4]) * ca + vel[2] * s * sa) / v_eff;
-        let phi = (-s * speed * sa / radius + vel[3] * ca) / v_eff;
-        let patch = hertz.patch(normal);
-        let c = d.creep.forces(&CreepInput {
-            a: patch.a,
-            b: patch.b,
-            g: d.g,
-            nu: d.nu,
-            mu: d.mu,
-            fn_: normal,
-            xi,
-            eta,
-            phi,
-        });
+        let point = PointLoad {
+            hertz: *hertz,
+            normal,
+            angle,
+            radius,
+        };
+        let c = d
+            .creep
+            .forces(&creep_input(d, side_index, speed, disp, vel, &point));
         f[0] += c.fx;
         f[1] += c.fy * ty[1];
         f[2] += c.fy * ty[2];
         d.creep_time.set(d.creep_time.get() + t1.elapsed());
     }
     f
+}
+
+/// The creep model's input at a loaded point: patch (eq. 4.37) and creepages (eqs. 4.42–4.43
+/// linearised, speed regularised by `v_reg`), see the module doc.
+fn creep_input(
+    d: &LawData,
+    side_index: usize,
+    speed: f64,
+    disp: &[f64],
+    vel: &[f64; 4],
+    p: &PointLoad,
+) -> CreepInput {
+    let s = if side_index == 0 { 1.0 } else { -1.0 };
+    let (sa, ca) = p.angle.sin_cos();
+    let v_eff = (speed * speed + d.v_reg * d.v_reg).sqrt();
+    let rc = d.r_centre[side_index];
+    let patch = p.hertz.patch(p.normal);
+    CreepInput {
+        a: patch.a,
+        b: patch.b,
+        g: d.g,
+        nu: d.nu,
+        mu: d.mu,
+        fn_: p.normal,
+        xi: (vel[0] - speed * (p.radius - rc) / rc) / v_eff,
+        eta: ((vel[1] - speed * disp[4]) * ca + vel[2] * s * sa) / v_eff,
+        phi: (-s * speed * sa / p.radius + vel[3] * ca) / v_eff,
+    }
+}
+
+/// Velocity tangent (3 × 4) of the creep force of one loaded point, by `d.creep_tangent`: the
+/// creep model's Jacobian ∂(F_x, F_y)/∂(ξ, η, φ) chained with ∂(ξ, η, φ)/∂vel (consistent), or the
+/// linear-theory damping of [`point_creep_damping`].
+fn point_creep_tangent(
+    d: &LawData,
+    hertz: &HertzConstants,
+    side_index: usize,
+    speed: f64,
+    disp: &[f64],
+    vel: &[f64; 4],
+    p: &PointLoad,
+) -> [[f64; 4]; 3] {
+    if d.creep_tangent == CreepTangent::Linear || !d.creep_on || p.normal <= 0.0 {
+        return point_creep_damping(d, hertz, side_index, speed, p.normal, p.angle);
+    }
+    let s = if side_index == 0 { 1.0 } else { -1.0 };
+    let (sa, ca) = p.angle.sin_cos();
+    let v_eff = (speed * speed + d.v_reg * d.v_reg).sqrt();
+    let t1 = Instant::now();
+    let input = creep_input(d, side_index, speed, disp, vel, p);
+    let mut kv = [[0.0; 4]; 3];
+    if !(input.a > 0.0 && input.b > 0.0) {
+        return kv;
+    }
+    let j = d.creep.jacobian(&input);
+    d.creep_time.set(d.creep_time.get() + t1.elapsed());
+    // ∂(ξ, η, φ)/∂vel: ξ ← Δẋ, η ← (Δẏ cos δ + Δż s sin δ), φ ← ψ̇ cos δ, all over V
+    let dc: [[f64; 4]; 3] = [
+        [1.0 / v_eff, 0.0, 0.0, 0.0],
+        [0.0, ca / v_eff, s * sa / v_eff, 0.0],
+        [0.0, 0.0, 0.0, ca / v_eff],
+    ];
+    let row = |r: usize| -> [f64; 4] {
+        let mut o = [0.0; 4];
+        for (c, oc) in o.iter_mut().enumerate() {
+            *oc = (0..3).map(|k| j[r][k] * dc[k][c]).sum();
+        }
+        o
+    };
+    let (dfx, dfy) = (row(0), row(1));
+    // force on the wheel: F_x along x, F_y along t_y = (0, cos δ, s sin δ)
+    for c in 0..4 {
+        kv[0][c] = dfx[c];
+        kv[1][c] = dfy[c] * ca;
+        kv[2][c] = dfy[c] * s * sa;
+    }
+    kv
 }
 
 /// Tangent of the creep force with respect to `vel` (3 × 4) from Kalker's linear theory
@@ -589,7 +676,9 @@ fn point_creep_damping(
 }
 
 /// Derivatives of the force with respect to `disp` (3 × 5, forward differences: Hertz, table
-/// geometry, yaw in the creepages) and `vel` (3 × 4, the linear-theory damping of [`creep_damping`]).
+/// geometry, yaw in the creepages) and `vel` (3 × 4, the velocity tangent of
+/// `[solver] creep_tangent`: the creep model's Jacobian, or the linear-theory damping of
+/// [`creep_damping`]).
 pub fn wheel_force_tangent(
     d: &LawData,
     side_index: usize,
@@ -611,7 +700,14 @@ pub fn wheel_force_tangent(
             kd[i][j] = (f1.f[i] - f0.f[i]) / HD[j];
         }
     }
-    let kv = creep_damping(d, side_index, speed, &f0);
+    let (row, _) = table_point(d, side_index, disp);
+    let point = PointLoad {
+        hertz: d.hertz,
+        normal: f0.normal,
+        angle: row.0,
+        radius: row.1,
+    };
+    let kv = point_creep_tangent(d, &d.hertz, side_index, speed, disp, vel, &point);
     (f0, kd, kv)
 }
 
@@ -620,6 +716,51 @@ mod tests {
     use super::*;
     use crate::contact::mechanics::linear::KalkerLinear;
     use crate::scenario::Scenario;
+
+    // The consistent velocity tangent (default `creep_tangent`) of a saturating law (Polach) is
+    // the derivative of the force: forward differences (step 1e-7 m/s, relative error ~1e-4 from
+    // the curvature of the creep curve) agree within 1e-3 of the largest entry, at a creepage
+    // well into saturation (|ξ| ≈ 2e-3, lateral 1e-3) where the linear-theory damping is several
+    // times too stiff; the linear-theory tangent is not the derivative there.
+    #[test]
+    fn consistent_tangent_is_the_velocity_derivative_of_a_saturating_law() {
+        use crate::contact::mechanics::polach::Polach;
+        let s = Scenario::builtin();
+        let table = s.contact.geometry.table(0.012, 1e-4).unwrap();
+        let hertz = HertzConstants::new(0.5 / 0.43, 0.5 / 0.3, 210e9, 0.28, "test").unwrap();
+        let mut law =
+            LawData::with_table(&table, hertz, &Polach, [82e9, 0.28, 0.3, 0.1], 0.75, None);
+        let disp = [0.0, 0.0, -5e-5, 0.001, 5e-4];
+        let vel = [0.2, 0.1, 0.0, 0.01];
+        let speed = 97.0;
+        let worst = |law: &LawData| {
+            let (f0, _, kv) = wheel_force_tangent(law, 0, speed, &disp, &vel);
+            assert!(f0.normal > 0.0);
+            let scale = kv.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            let mut worst = 0.0f64;
+            for j in 0..4 {
+                let h = 1e-7;
+                let mut p = vel;
+                p[j] += h;
+                let f1 = wheel_force(law, 0, speed, &disp, &p);
+                for i in 0..3 {
+                    worst = worst.max(((f1.f[i] - f0.f[i]) / h - kv[i][j]).abs() / scale);
+                }
+            }
+            worst
+        };
+        let consistent = worst(&law);
+        assert!(
+            consistent <= 1e-3,
+            "consistent tangent off by {consistent:.2e}"
+        );
+        law.creep_tangent = CreepTangent::Linear;
+        let linear = worst(&law);
+        assert!(
+            linear > 0.1,
+            "linear-theory tangent unexpectedly exact ({linear:.2e})"
+        );
+    }
 
     // With Kalker's linear law the linear-theory damping is the exact velocity tangent: it must
     // equal forward differences of the force (relative 1e-5, the difference step's error), at

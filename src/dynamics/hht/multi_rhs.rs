@@ -92,7 +92,8 @@ impl SimplicialFactor {
         }
     }
 
-    /// Back half for K columns, K a multiple of [`LANES`] (as [`Self::back_multi`]).
+    /// Back half for K columns, `y ← L⁻ᵀ y` (factor ordering, n × K node-major), K a multiple of
+    /// [`LANES`]: per column the operations of the single-column back solve of `finish`.
     pub fn back_wide(&self, y: &mut [f64], kk: usize) {
         debug_assert_eq!(kk % LANES, 0);
         for k in (0..self.n).rev() {
@@ -105,23 +106,6 @@ impl SimplicialFactor {
                     }
                 }
             }
-            yk.iter_mut().for_each(|s| *s /= d);
-        }
-    }
-
-    /// Back half for K columns: `y ← L⁻ᵀ y` (factor ordering, n × K node-major).
-    pub fn back_multi(&self, y: &mut [f64], kk: usize) {
-        for k in (0..self.n).rev() {
-            let (a, c) = (self.col_ptr[k], self.col_ptr[k + 1]);
-            let (head, tail) = y.split_at_mut((k + 1) * kk);
-            let yk = &mut head[k * kk..];
-            for (&i, &l) in self.row_idx[a + 1..c].iter().zip(&self.val[a + 1..c]) {
-                let o = (i as usize - k - 1) * kk;
-                for (s, &x) in yk.iter_mut().zip(&tail[o..o + kk]) {
-                    *s -= l * x;
-                }
-            }
-            let d = self.val[a];
             yk.iter_mut().for_each(|s| *s /= d);
         }
     }

@@ -239,8 +239,14 @@ impl SimplicialFactor {
         let mut w = std::mem::replace(&mut self.col, ColumnWork::new(0));
         let mut y = std::mem::take(&mut self.y);
         self.add_sparse_column(idx, vals, &mut y, 1, 0, &mut w);
-        self.back_multi(&mut y, 1);
-        self.gather_columns(&y, 1, &mut [x]);
+        // One column: the dot-product form of `back_multi` (same operations in the same order,
+        // so bit-identical to the lockstep batch), without its per-entry slice overhead.
+        for k in (0..self.n).rev() {
+            Self::back_at(&mut y, &self.col_ptr, &self.row_idx, &self.val, k);
+        }
+        for (k, &e) in self.perm_fwd.iter().enumerate() {
+            x[e] = y[k];
+        }
         self.col = w;
         self.y = y;
     }
