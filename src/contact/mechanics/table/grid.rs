@@ -81,7 +81,34 @@ impl AxisSpec {
     }
 
     /// Cell index `i` and local coordinate t ∈ [0, 1] of `x` (between nodes i and i+1);
-    /// `None` outside [lower, upper] (or [−upper, upper] when mirrored). O(1), no search.
+    /// `None` outside [lower, upper] (or [−upper, upper] when mirrored). O(1), no search. (For
+    /// repeated calls, [`AxisLocator`] keeps the logarithms of the axis ends.)
+    #[inline]
+    pub fn locate(&self, x: f64) -> Option<(usize, f64)> {
+        AxisLocator::new(self).locate(x)
+    }
+}
+
+/// An [`AxisSpec`] prepared for repeated [`AxisLocator::locate`] calls: the logarithms of the
+/// axis ends are taken once (they were two of the creep table's five logarithms per lookup).
+#[derive(Debug, Clone)]
+pub struct AxisLocator {
+    spec: AxisSpec,
+    ln_lower: f64,
+    ln_upper: f64,
+}
+
+impl AxisLocator {
+    /// The locator of `spec`.
+    pub fn new(spec: &AxisSpec) -> Self {
+        AxisLocator {
+            spec: spec.clone(),
+            ln_lower: spec.lower.ln(),
+            ln_upper: spec.upper.ln(),
+        }
+    }
+
+    /// [`AxisSpec::locate`].
     #[inline]
     pub fn locate(&self, x: f64) -> Option<(usize, f64)> {
         self.locate_with(x, f64::ln)
@@ -96,33 +123,36 @@ impl AxisSpec {
 
     #[inline]
     fn locate_with(&self, x: f64, ln: impl FnOnce(f64) -> f64) -> Option<(usize, f64)> {
-        let ax = if self.mirrored { x.abs() } else { x };
-        if !(ax >= self.lower && ax <= self.upper) {
+        let sp = &self.spec;
+        let ax = if sp.mirrored { x.abs() } else { x };
+        if !(ax >= sp.lower && ax <= sp.upper) {
             return None;
         }
-        let nl1 = (self.linear_points - 1) as f64;
+        let nl1 = (sp.linear_points - 1) as f64;
         let p = if ax <= 1.0 {
-            if self.lower_log {
-                (1.0 - ln(ax) / self.lower.ln()) * nl1
+            if sp.lower_log {
+                (1.0 - ln(ax) / self.ln_lower) * nl1
             } else {
-                (ax - self.lower) / (1.0 - self.lower) * nl1
+                (ax - sp.lower) / (1.0 - sp.lower) * nl1
             }
         } else {
-            nl1 + ln(ax) / self.upper.ln() * (self.log_points - 1) as f64
+            nl1 + ln(ax) / self.ln_upper * (sp.log_points - 1) as f64
         };
-        let h = (self.half_len() - 1) as f64;
-        let pos = if !self.mirrored {
+        let h = (sp.half_len() - 1) as f64;
+        let pos = if !sp.mirrored {
             p
         } else if x < 0.0 {
             h - p
         } else {
             h + p
         };
-        let last = self.len() - 2;
+        let last = sp.len() - 2;
         let i = (pos.floor().max(0.0) as usize).min(last);
         Some((i, (pos - i as f64).clamp(0.0, 1.0)))
     }
+}
 
+impl AxisSpec {
     /// Whether the table interpolates along this axis with cubic Lagrange windows (`stencil.rs`):
     /// a non-mirrored creepage axis starting at 0 with at least four nodes (ξ*, η*); the other
     /// axes are interpolated linearly.

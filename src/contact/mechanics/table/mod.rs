@@ -41,6 +41,7 @@ use crate::contact::mechanics::kalker;
 use crate::contact::mechanics::polach::polach_forces;
 use crate::error::{Error, Result};
 use file::TableHeader;
+use grid::AxisLocator;
 use std::path::Path;
 use stencil::{CubicAxis, Stencil};
 
@@ -57,6 +58,8 @@ pub struct CreepTable {
     coeffs: Vec<[f64; 3]>,
     /// Cubic windows of the ξ* and η* axes (`None`: linear, for axes with fewer than 4 nodes).
     cubic: [Option<CubicAxis>; 2],
+    /// The grid's axes (a/b, ξ*, η*, u) prepared for locating.
+    axes: [AxisLocator; 4],
 }
 
 /// The Kalker-coefficient cache spans a/b ∈ [10^−8, 10^8] with [`COEFF_PER_DECADE`] points per decade;
@@ -86,9 +89,12 @@ impl CreepTable {
             .collect();
         let cubic = [&header.grid.xi, &header.grid.eta]
             .map(|ax| ax.cubic_interpolation().then(|| CubicAxis::new(ax)));
+        let g = &header.grid;
+        let axes = [&g.a_over_b, &g.xi, &g.eta, &g.phi].map(AxisLocator::new);
         Ok(CreepTable {
             name: "table".into(),
             cubic,
+            axes,
             header,
             values,
             dims,
@@ -134,13 +140,13 @@ impl CreepTable {
         // Symmetries (module doc): map to ξ* ≥ 0, η* ≥ 0.
         let sx = if xi < 0.0 { -1.0 } else { 1.0 };
         let sy = if eta < 0.0 { -1.0 } else { 1.0 };
-        let g = &self.header.grid;
+        let g = &self.axes;
         let (xi, eta, phi) = (xi * sx, eta * sy, phi * sy);
         let st = [
-            stencil::linear(g.a_over_b.locate_ln(a_over_b, ln_ab)?),
-            self.creep_stencil(0, g.xi.locate(xi)?, xi),
-            self.creep_stencil(1, g.eta.locate(eta)?, eta),
-            stencil::linear(g.phi.locate(phi)?),
+            stencil::linear(g[0].locate_ln(a_over_b, ln_ab)?),
+            self.creep_stencil(0, g[1].locate(xi)?, xi),
+            self.creep_stencil(1, g[2].locate(eta)?, eta),
+            stencil::linear(g[3].locate(phi)?),
         ];
         let v = self.blend(&st);
         Some([v[0] * sx, v[1] * sy, v[2] * sy])
@@ -165,28 +171,33 @@ impl CreepTable {
         let stride = [3 * d[1] * d[2] * d[3], 3 * d[2] * d[3], 3 * d[3]];
         let i3 = 3 * st[3].idx[0];
         let off2 = st[2].idx.map(|i| i * stride[2]);
-        let w2u = st[2].w.map(|w| [w * st[3].w[0], w * st[3].w[1]]);
-        let mut out = [0.0; 3];
+        // the six values (2 u nodes × 3 components) of a run with their weights, lane by lane:
+        // fixed-width arrays the compiler keeps in vector registers
+        let w6 = st[2].w.map(|w| {
+            let (a, b) = (w * st[3].w[0], w * st[3].w[1]);
+            [a, a, a, b, b, b]
+        });
+        let mut out6 = [0.0; 6];
         for q0 in 0..2 {
             let b0 = st[0].idx[q0] * stride[0] + i3;
             for q1 in 0..4 {
                 let b1 = b0 + st[1].idx[q1] * stride[1];
-                let mut line = [0.0; 3];
-                for q2 in 0..4 {
-                    let b = b1 + off2[q2];
-                    let [wa, wb] = w2u[q2];
-                    let v = &self.values[b..b + 6];
-                    line[0] += wa * v[0] + wb * v[3];
-                    line[1] += wa * v[1] + wb * v[4];
-                    line[2] += wa * v[2] + wb * v[5];
+                let mut line = [0.0; 6];
+                for (o, w) in off2.iter().zip(&w6) {
+                    let v: &[f64; 6] = self.values[b1 + o..b1 + o + 6]
+                        .try_into()
+                        .expect("a run of six values");
+                    for j in 0..6 {
+                        line[j] += w[j] * v[j];
+                    }
                 }
                 let w01 = st[0].w[q0] * st[1].w[q1];
-                out[0] += w01 * line[0];
-                out[1] += w01 * line[1];
-                out[2] += w01 * line[2];
+                for j in 0..6 {
+                    out6[j] += w01 * line[j];
+                }
             }
         }
-        out
+        [out6[0] + out6[3], out6[1] + out6[4], out6[2] + out6[5]]
     }
 
     /// Normalised forces anywhere: table inside, Polach continuation outside (module doc).
