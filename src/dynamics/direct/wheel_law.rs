@@ -415,7 +415,7 @@ pub fn wheel_force_tangent_online(
         }
     }
     for l in loads.iter().flatten() {
-        let k = point_creep_tangent(d, &l.hertz, side_index, speed, disp, vel, l);
+        let k = point_creep_tangent(d, side_index, speed, disp, vel, l);
         for i in 0..3 {
             for j in 0..4 {
                 kv[i][j] += k[i][j];
@@ -577,7 +577,6 @@ fn creep_input(
 /// linear-theory damping of [`point_creep_damping`].
 fn point_creep_tangent(
     d: &LawData,
-    hertz: &HertzConstants,
     side_index: usize,
     speed: f64,
     disp: &[f64],
@@ -585,7 +584,7 @@ fn point_creep_tangent(
     p: &PointLoad,
 ) -> [[f64; 4]; 3] {
     if d.creep_tangent == CreepTangent::Linear || !d.creep_on || p.normal <= 0.0 {
-        return point_creep_damping(d, hertz, side_index, speed, p.normal, p.angle);
+        return point_creep_damping(d, &p.hertz, side_index, speed, p.normal, p.angle);
     }
     let s = if side_index == 0 { 1.0 } else { -1.0 };
     let (sa, ca) = p.angle.sin_cos();
@@ -707,7 +706,7 @@ pub fn wheel_force_tangent(
         angle: row.0,
         radius: row.1,
     };
-    let kv = point_creep_tangent(d, &d.hertz, side_index, speed, disp, vel, &point);
+    let kv = point_creep_tangent(d, side_index, speed, disp, vel, &point);
     (f0, kd, kv)
 }
 
