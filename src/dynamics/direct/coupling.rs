@@ -97,6 +97,12 @@ pub struct TrainCoupling {
     pub search_failure: Option<String>,
 }
 
+/// Length [m] of the ramp over which the irregularities come in at each end of a viaduct's
+/// modelled rails ([`TrainCoupling`]'s irregularity taper). Shorter than the 2 m between the
+/// modelled track's start (−embankment_length = −30 m by default) and the trailing wheelset of one
+/// car started `lead_in_m` = 8 m before the abutment, so those runs see the full irregularities.
+pub const IRREGULARITY_RAMP_M: f64 = 1.5;
+
 /// Forces and tangents at the coupled DOFs.
 #[derive(Debug, Clone, Default)]
 pub struct CoupledEval {
@@ -174,18 +180,45 @@ impl TrainCoupling {
         self.wheels[i].x0 + self.speed * t
     }
 
-    /// Rail irregularities (left lat, left vert, right lat, right vert) at x.
+    /// Rail irregularities (lateral, vertical) of rail `side` at x, times [`Self::irregularity_taper`].
     fn deviation(&self, side: usize, x: f64) -> (f64, f64) {
         match &self.irr {
             None => (0.0, 0.0),
             Some(r) => {
                 let d = r.at(x);
+                let k = self.irregularity_taper(side, x);
                 if side == 0 {
-                    (d.left_lat, d.left_vert)
+                    (k * d.left_lat, k * d.left_vert)
                 } else {
-                    (d.right_lat, d.right_vert)
+                    (k * d.right_lat, k * d.right_vert)
                 }
             }
+        }
+    }
+
+    /// Factor on the irregularities at x: 1 on the modelled rails; on a viaduct's rigid rails
+    /// beyond them 0, with a half-cosine ramp over the first and last [`IRREGULARITY_RAMP_M`] of the
+    /// modelled rails (no step where the irregularities begin). Why: an irregular *rigid* rail
+    /// has no compliance under the wheel. At 340 km/h on the alert-limit profile the wheels of a
+    /// train started 600 m before the viaduct (an early earthquake offset, eq. 6.1) lost contact
+    /// in 792 of 886 steps and hopped up to 30 mm before reaching the modelled track, and then
+    /// derailed on the viaduct; the same passage started on the modelled embankment does not. A
+    /// rigid track everywhere (test rigs, `track = "rigid"`) keeps its irregularities (the RTRI
+    /// alignment is one). Runs whose wheels stay on the modelled rails are unaffected (factor 1).
+    fn irregularity_taper(&self, side: usize, x: f64) -> f64 {
+        let Some(rail) = self.track.rails.get(side) else {
+            return 1.0;
+        };
+        let (Some(&x0), Some(&x1)) = (rail.x.first(), rail.x.last()) else {
+            return 1.0;
+        };
+        let inside = (x - x0).min(x1 - x);
+        if inside >= IRREGULARITY_RAMP_M {
+            1.0
+        } else if inside <= 0.0 {
+            0.0
+        } else {
+            0.5 - 0.5 * (std::f64::consts::PI * inside / IRREGULARITY_RAMP_M).cos()
         }
     }
 
@@ -426,5 +459,44 @@ impl TrainCoupling {
     /// Element under each wheel (None on a rigid rail).
     pub fn elements(&self) -> Vec<Option<usize>> {
         self.maps.iter().map(|m| m.element).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::direct::rail::RailDofs;
+
+    // The irregularity taper: 1 on the modelled rails beyond the ramp (so runs there see exactly
+    // the synthesised profile), 0 on a viaduct's rigid rails, a continuous half-cosine in between;
+    // a rigid track everywhere keeps the full irregularities.
+    #[test]
+    fn irregularities_fade_out_on_the_rigid_rails_of_a_viaduct() {
+        let rail = RailDofs {
+            x: vec![-30.0, 0.0, 660.0],
+            eqs: vec![[None; 5]; 3],
+        };
+        let track = RailTrack {
+            rails: vec![rail.clone(), rail],
+            head_height: 0.172,
+        };
+        let c = TrainCoupling::new(Vec::new(), 97.0, track, None, 0);
+        assert_eq!(c.irregularity_taper(0, -28.5), 1.0);
+        assert_eq!(c.irregularity_taper(1, 300.0), 1.0);
+        assert_eq!(c.irregularity_taper(0, 658.5), 1.0);
+        assert_eq!(c.irregularity_taper(0, -30.0), 0.0);
+        assert_eq!(c.irregularity_taper(0, -600.0), 0.0);
+        assert_eq!(c.irregularity_taper(1, 700.0), 0.0);
+        let mid = c.irregularity_taper(0, -30.0 + 0.5 * IRREGULARITY_RAMP_M);
+        assert!((mid - 0.5).abs() < 1e-12);
+        let mut prev = 0.0;
+        for k in 0..=100 {
+            let x = -30.0 + IRREGULARITY_RAMP_M * k as f64 / 100.0;
+            let f = c.irregularity_taper(0, x);
+            assert!(f >= prev && f - prev < 0.03, "x {x}: {prev} -> {f}");
+            prev = f;
+        }
+        let rigid = TrainCoupling::new(Vec::new(), 97.0, RailTrack::rigid(), None, 0);
+        assert_eq!(rigid.irregularity_taper(0, -600.0), 1.0);
     }
 }
