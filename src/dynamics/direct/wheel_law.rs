@@ -52,6 +52,8 @@ pub struct WheelForce {
     pub approach: f64,
     /// Contact angle [rad].
     pub angle: f64,
+    /// Rolling radius at the contact point [m] (table mode; 0 where not evaluated).
+    pub radius: f64,
     /// Contact flag: 0 none, 1 tread, 2 flange (a loaded point with |contact angle| >
     /// [`FLANGE_ANGLE`]).
     pub flag: u8,
@@ -490,6 +492,7 @@ pub fn wheel_force(
     let mut out = WheelForce {
         approach,
         angle,
+        radius,
         ..Default::default()
     };
     if normal <= 0.0 {
@@ -535,13 +538,25 @@ fn contact_force(
         };
         let c = d
             .creep
-            .forces(&creep_input(d, side_index, speed, disp, vel, &point));
+            .forces(&creep_input(d, side_index, speed, disp, vel, &point).input);
         f[0] += c.fx;
         f[1] += c.fy * ty[1];
         f[2] += c.fy * ty[2];
         d.creep_time.set(d.creep_time.get() + t1.elapsed());
     }
     f
+}
+
+/// The creep model's input at a loaded point with the frame quantities its velocity tangent
+/// reuses.
+struct PointCreep {
+    input: CreepInput,
+    /// Side sign s (+1 left, −1 right), sin δ, cos δ of the contact angle.
+    s: f64,
+    sa: f64,
+    ca: f64,
+    /// Regularised speed √(V² + v_reg²) [m/s].
+    v_eff: f64,
 }
 
 /// The creep model's input at a loaded point: patch (eq. 4.37) and creepages (eqs. 4.42–4.43
@@ -553,13 +568,13 @@ fn creep_input(
     disp: &[f64],
     vel: &[f64; 4],
     p: &PointLoad,
-) -> CreepInput {
+) -> PointCreep {
     let s = if side_index == 0 { 1.0 } else { -1.0 };
     let (sa, ca) = p.angle.sin_cos();
     let v_eff = (speed * speed + d.v_reg * d.v_reg).sqrt();
     let rc = d.r_centre[side_index];
     let patch = p.hertz.patch(p.normal);
-    CreepInput {
+    let input = CreepInput {
         a: patch.a,
         b: patch.b,
         g: d.g,
@@ -569,6 +584,13 @@ fn creep_input(
         xi: (vel[0] - speed * (p.radius - rc) / rc) / v_eff,
         eta: ((vel[1] - speed * disp[4]) * ca + vel[2] * s * sa) / v_eff,
         phi: (-s * speed * sa / p.radius + vel[3] * ca) / v_eff,
+    };
+    PointCreep {
+        input,
+        s,
+        sa,
+        ca,
+        v_eff,
     }
 }
 
@@ -586,11 +608,14 @@ fn point_creep_tangent(
     if d.creep_tangent == CreepTangent::Linear || !d.creep_on || p.normal <= 0.0 {
         return point_creep_damping(d, &p.hertz, side_index, speed, p.normal, p.angle);
     }
-    let s = if side_index == 0 { 1.0 } else { -1.0 };
-    let (sa, ca) = p.angle.sin_cos();
-    let v_eff = (speed * speed + d.v_reg * d.v_reg).sqrt();
     let t1 = Instant::now();
-    let input = creep_input(d, side_index, speed, disp, vel, p);
+    let PointCreep {
+        input,
+        s,
+        sa,
+        ca,
+        v_eff,
+    } = creep_input(d, side_index, speed, disp, vel, p);
     let mut kv = [[0.0; 4]; 3];
     if !(input.a > 0.0 && input.b > 0.0) {
         return kv;
@@ -699,12 +724,11 @@ pub fn wheel_force_tangent(
             kd[i][j] = (f1.f[i] - f0.f[i]) / HD[j];
         }
     }
-    let (row, _) = table_point(d, side_index, disp);
     let point = PointLoad {
         hertz: d.hertz,
         normal: f0.normal,
-        angle: row.0,
-        radius: row.1,
+        angle: f0.angle,
+        radius: f0.radius,
     };
     let kv = point_creep_tangent(d, side_index, speed, disp, vel, &point);
     (f0, kd, kv)
