@@ -5,6 +5,7 @@
 use crate::dynamics::direct::{simulate_full, DirectRun};
 use crate::dynamics::history::RunOptions;
 use crate::error::{Error, Result};
+use crate::excitation::config::Amplitude;
 use crate::plot::{save_grid, Chart, Series};
 use crate::scenario::solver::ContactSearch;
 use crate::scenario::Scenario;
@@ -55,6 +56,29 @@ pub struct Args {
     /// per wheel) or `online` (contact search at each Newton iteration, up to two points per wheel).
     #[arg(long, value_enum)]
     pub contact_search: Option<ContactSearchArg>,
+    /// Irregularity amplitude (overrides `excitation.irregularity.amplitude`): `psd` (as
+    /// synthesised from the PSDs) or `thesis-table-6.5` (rescaled to the peaks of the thesis'
+    /// Table 6.5 for the scenario's track quality, high or alert).
+    #[arg(long, value_enum)]
+    pub irregularity_amplitude: Option<AmplitudeArg>,
+}
+
+/// Values of `--irregularity-amplitude` (`excitation.irregularity.amplitude`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum AmplitudeArg {
+    Psd,
+    #[value(name = "thesis-table-6.5")]
+    ThesisTable65,
+}
+
+impl AmplitudeArg {
+    /// The scenario value.
+    pub fn amplitude(self) -> Amplitude {
+        match self {
+            AmplitudeArg::Psd => Amplitude::Psd,
+            AmplitudeArg::ThesisTable65 => Amplitude::ThesisTable65,
+        }
+    }
 }
 
 /// Values of `--contact-search`.
@@ -77,6 +101,9 @@ pub fn run(a: Args) -> Result<()> {
         Some(ContactSearchArg::Table) => scenario.solver.contact_search = ContactSearch::Table,
         Some(ContactSearchArg::Online) => scenario.solver.contact_search = ContactSearch::Online,
         None => {}
+    }
+    if let Some(amp) = a.irregularity_amplitude {
+        scenario.excitation.irregularity.amplitude = amp.amplitude();
     }
     let options = RunOptions {
         speed_kmh: a.speed_kmh,

@@ -44,6 +44,11 @@ pub struct Args {
     /// lockstep (the realisations of a batch stepped together; bit-identical results).
     #[arg(long, default_value = "independent", value_parser = ["independent", "lockstep"])]
     pub engine: String,
+    /// Irregularity amplitude (overrides `excitation.irregularity.amplitude`): `psd` (as
+    /// synthesised from the PSDs) or `thesis-table-6.5` (each track quality's profiles rescaled
+    /// to the peaks of the thesis' Table 6.5; the study's tracks must be high and/or alert).
+    #[arg(long, value_enum)]
+    pub irregularity_amplitude: Option<super::run::AmplitudeArg>,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -51,6 +56,9 @@ pub fn run(a: Args) -> Result<()> {
         Some(p) => Scenario::load(p)?,
         None => Scenario::builtin(),
     };
+    if let Some(amp) = a.irregularity_amplitude {
+        scenario.excitation.irregularity.amplitude = amp.amplitude();
+    }
     if let Some(m) = &a.method {
         scenario.study.method = match m.as_str() {
             "deterministic" => Method::Deterministic,

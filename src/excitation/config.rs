@@ -38,6 +38,29 @@ pub enum PsdFamily {
     Table,
 }
 
+/// Amplitude of the generated irregularity profiles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Amplitude {
+    /// As synthesised from the PSD (standard deviation √∫S dΩ over the band); the default.
+    #[default]
+    Psd,
+    /// Each component rescaled to its peak in the thesis' Table 6.5 for `quality` = high
+    /// (regular operation limit) or alert ([`THESIS_TABLE_6_5_PEAKS_MM`]). The thesis' profiles are
+    /// 1.27× larger in standard deviation than √∫S dΩ of eq. (3.6) (see
+    /// `irregularity/psd.rs`); this reproduces their size for comparisons with its results.
+    #[serde(rename = "thesis-table-6.5")]
+    ThesisTable65,
+}
+
+/// Peaks [mm] of the thesis' generated profiles, Table 6.5 (alignment, vertical level, gauge,
+/// cross level), for the regular operation limit (`high`) and the alert limit. Gauge: the larger
+/// of |min| and max (3.42/3.85 and 3.83/3.88 mm).
+pub const THESIS_TABLE_6_5_PEAKS_MM: [(TrackQuality, [f64; 4]); 2] = [
+    (TrackQuality::High, [3.01, 2.57, 3.85, 3.85]),
+    (TrackQuality::Alert, [3.07, 6.03, 3.88, 5.86]),
+];
+
 /// Track-irregularity settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -65,6 +88,9 @@ pub struct IrregularityConfig {
     pub rescale_peak_mm: Option<[f64; 4]>,
     /// Optional target standard deviations [mm], same order; default none.
     pub rescale_std_mm: Option<[f64; 4]>,
+    /// psd | thesis-table-6.5 (rescale each component to the Table 6.5 peak of `quality`, high or
+    /// alert only; not together with `rescale_peak_mm` / `rescale_std_mm`); default psd.
+    pub amplitude: Amplitude,
     /// Sample spacing of the generated profiles [m]; default 0.1.
     pub dx_m: f64,
 }
@@ -83,6 +109,7 @@ impl Default for IrregularityConfig {
             method: Method::Spectral,
             rescale_peak_mm: None,
             rescale_std_mm: None,
+            amplitude: Amplitude::Psd,
             dx_m: 0.1,
         }
     }
@@ -116,10 +143,30 @@ impl IrregularityConfig {
                 "give rescale_peak_mm or rescale_std_mm, not both",
             ));
         }
+        let mut peak_mm = self.rescale_peak_mm;
+        if self.amplitude == Amplitude::ThesisTable65 {
+            if self.rescale_peak_mm.is_some() || self.rescale_std_mm.is_some() {
+                return Err(Error::input(
+                    "<scenario>",
+                    "excitation.irregularity.amplitude",
+                    "amplitude = \"thesis-table-6.5\" sets the peaks itself: remove rescale_peak_mm / rescale_std_mm",
+                ));
+            }
+            let row = THESIS_TABLE_6_5_PEAKS_MM
+                .iter()
+                .find(|(q, _)| *q == self.quality)
+                .ok_or_else(|| {
+                    Error::input(
+                        "<scenario>",
+                        "excitation.irregularity.amplitude",
+                        "amplitude = \"thesis-table-6.5\" needs quality = \"high\" or \"alert\" (Table 6.5 has no other level)",
+                    )
+                })?;
+            peak_mm = Some(row.1);
+        }
         let mut rescale = [None; 4];
         for i in 0..4 {
-            rescale[i] = self
-                .rescale_peak_mm
+            rescale[i] = peak_mm
                 .map(|p| Rescale::Peak(p[i] * 1e-3))
                 .or(self.rescale_std_mm.map(|s| Rescale::Std(s[i] * 1e-3)));
         }
@@ -315,5 +362,28 @@ mod tests {
             toml::from_str("[seismic]\nreturn_period_years = 95.0\nground = \"B\"\n").unwrap();
         assert!((partial.seismic.ag().unwrap() - 0.862).abs() < 1e-12);
         assert!(toml::from_str::<ExcitationConfig>("[seismic]\npga = 1.0\n").is_err());
+    }
+
+    // amplitude = "thesis-table-6.5" takes the peaks of Table 6.5 for the quality (alert vertical
+    // level 6.03 mm, regular-operation alignment 3.01 mm) and refuses other qualities or a
+    // second rescaling.
+    #[test]
+    fn thesis_amplitude_uses_table_6_5_peaks() {
+        let parse = |t: &str| toml::from_str::<IrregularityConfig>(t).unwrap().options();
+        let o = parse("amplitude = \"thesis-table-6.5\"\nquality = \"alert\"\n").unwrap();
+        let peak = |r: Option<Rescale>| match r {
+            Some(Rescale::Peak(p)) => p,
+            other => panic!("{other:?}"),
+        };
+        assert!((peak(o.rescale[1]) - 6.03e-3).abs() < 1e-15);
+        assert!((peak(o.rescale[3]) - 5.86e-3).abs() < 1e-15);
+        let o = parse("amplitude = \"thesis-table-6.5\"\n").unwrap();
+        assert!((peak(o.rescale[0]) - 3.01e-3).abs() < 1e-15);
+        assert_eq!(parse("").unwrap().rescale, [None; 4]);
+        let e = parse("amplitude = \"thesis-table-6.5\"\nquality = \"low\"\n").unwrap_err();
+        assert!(e.to_string().contains("amplitude"), "{e}");
+        let e = parse("amplitude = \"thesis-table-6.5\"\nrescale_std_mm = [1, 1, 1, 1]\n")
+            .unwrap_err();
+        assert!(e.to_string().contains("rescale_std_mm"), "{e}");
     }
 }

@@ -22,6 +22,8 @@ pub mod runs_csv;
 pub use config::{Grid, Intensity, Method, RunKey, StudyConfig, StudyPreset};
 pub use deterministic::RunControl;
 
+use crate::excitation::config::Amplitude;
+use crate::excitation::irregularity::TrackQuality;
 use crate::dynamics::history::RunEngine;
 use crate::error::{Error, Result};
 use crate::safety::Preset;
@@ -101,19 +103,42 @@ pub fn run_deterministic(
     let grid = cfg.grid(req.preset, file)?;
     let rules = scenario.safety.rules(req.safety_preset, file)?;
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
-    let meta = serde_json::json!({ "scenario": file, "grid": grid, "rules": rules });
+    let amplitude = scenario.excitation.irregularity.amplitude;
+    if amplitude == Amplitude::ThesisTable65 {
+        if let Some(t) = grid
+            .tracks
+            .iter()
+            .find(|t| !matches!(t, TrackQuality::High | TrackQuality::Alert))
+        {
+            return Err(Error::input(
+                file,
+                "study.tracks",
+                format!(
+                    "irregularity amplitude thesis-table-6.5 has peaks for high and alert only, \
+                     not for {t:?}"
+                ),
+            ));
+        }
+    }
+    let meta = serde_json::json!({ "scenario": file, "grid": grid, "rules": rules, "amplitude": amplitude });
     let meta_path = out.join("study.json");
     if req.control.resume && meta_path.exists() {
         let old: serde_json::Value = std::fs::read_to_string(&meta_path)
             .ok()
             .and_then(|t| serde_json::from_str(&t).ok())
             .unwrap_or_default();
-        if old.get("grid") != meta.get("grid") || old.get("rules") != meta.get("rules") {
+        // (folders written before the amplitude key existed hold psd profiles)
+        let old_amplitude = old.get("amplitude").cloned().unwrap_or(serde_json::json!("psd"));
+        if old.get("grid") != meta.get("grid")
+            || old.get("rules") != meta.get("rules")
+            || Some(&old_amplitude) != meta.get("amplitude")
+        {
             return Err(Error::input(
                 meta_path.display().to_string(),
                 "grid",
-                "the study in this folder has another grid or other safety rules; resume it with \
-                 the same scenario and presets, or use another --out",
+                "the study in this folder has another grid, other safety rules or another \
+                 irregularity amplitude; resume it with the same scenario and presets, or use \
+                 another --out",
             ));
         }
     }
@@ -143,6 +168,7 @@ pub fn run_deterministic(
             skipped: runs.skipped,
             elapsed_s,
             figures: &figures,
+            amplitude,
         },
         &runs.rows,
         &points,

@@ -5,6 +5,7 @@ use super::config::{track_key, track_title, Grid, Intensity};
 use super::envelope::{envelope, ChartPoint};
 use super::runs_csv::Row;
 use crate::error::{Error, Result};
+use crate::excitation::config::Amplitude;
 use crate::excitation::irregularity::TrackQuality;
 use crate::safety::{Criterion, Rules};
 use std::fmt::Write;
@@ -54,6 +55,8 @@ pub struct ReportInputs<'a> {
     pub elapsed_s: f64,
     /// The compared-histories plots written.
     pub figures: &'a [std::path::PathBuf],
+    /// Amplitude of the irregularity profiles (`excitation.irregularity.amplitude`).
+    pub amplitude: Amplitude,
 }
 
 fn pga_of(grid: &Grid, years: f64) -> Option<f64> {
@@ -124,6 +127,17 @@ pub fn write(path: &Path, inp: &ReportInputs, rows: &[Row], chart: &[ChartPoint]
     )
     .ok();
     writeln!(w, "* tracks: {}", tracks.join(", ")).ok();
+    let amp = match inp.amplitude {
+        Amplitude::Psd => {
+            "as synthesised from the PSDs (standard deviation √∫S dΩ; the thesis' Table 6.5 \
+             profiles are 1.27× larger, `amplitude = \"thesis-table-6.5\"` reproduces them)"
+        }
+        Amplitude::ThesisTable65 => {
+            "each component rescaled to its peak in the thesis' Table 6.5 \
+             (`amplitude = \"thesis-table-6.5\"`)"
+        }
+    };
+    writeln!(w, "* irregularity amplitude: {amp}").ok();
     writeln!(w, "* master seed {} (realisation 0 for every run)", g.seed).ok();
     if g.cars > 0 {
         writeln!(w, "* cars per run: {} (§6.8.1)\n", g.cars).ok();
