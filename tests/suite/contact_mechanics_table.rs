@@ -97,6 +97,15 @@ fn table_reproduces_generator_translational() {
 // and spin cancel (η* ≈ −φ*): cubic in all four axes 3.8 %; a third axis η* + φ* instead of η*
 // ("rotated", linear) 3.0 %, rotated and cubic in all axes 2.1 %; a smoother c_φ(a/b) 5.2 %.
 // Grid refinement (multilinear): a/b 40 + 40 with ξ*, η*, u at 20 linear points gives 1.7 %.
+// Second study (session 6, throw-away code, same sampler; in brackets the full a/b range of the
+// next test): refining one axis of the thesis grid at a time shows the a/b axis dominates (a/b
+// 60 + 60: 2.6 % (4.7 %); ξ*, η* or u at 30 points: 6.3 %, 6.3 %, 5.5 %); the generator itself is
+// smooth (FASTSIM 40×40 as generator: 6.1 %). With 19 a/b nodes redistributed (13 in
+// [0.1, 10], 3 per side outside) 2.9 % (5.2 %); plus cubic u 1.6 % (5.3 %); plus a rotated
+// lateral axis η* + φ* 2.1 % (3.2 %). Cubic in all four axes: thesis 10 + 10 grid 3.8 % (2.7 %),
+// 15 + 15 1.6 % (1.4 %), 20 + 20 1.2 % (0.7 %). The residual sits where lateral creepage and
+// spin cancel (η* ≈ −φ*, |u| ≈ 0.5–0.9): reaching 1 % there needs about twice the thesis' nodes
+// per axis (16× the entries) and cubic stencils on every axis (4× the lookup cost).
 // Regression bound 7 %.
 #[test]
 fn table_reproduces_generator_with_spin() {

@@ -237,6 +237,28 @@ fn monte_carlo_is_dispatched_elsewhere() {
     assert!(e.to_string().contains("study.method"), "{e}");
 }
 
+// amplitude = "thesis-table-6.5" has Table 6.5 peaks for the high and alert tracks only: a study
+// with another track is refused before any run, naming the key; with the default tracks it
+// runs, records the amplitude in study.json and the report, and a resume with the PSD
+// amplitude in the same folder is refused (the finished runs have other profiles).
+#[test]
+fn thesis_amplitude_is_checked_and_recorded() {
+    let dir = tempfile::tempdir().unwrap();
+    let amp = "[excitation.irregularity]\namplitude = \"thesis-table-6.5\"\n";
+    let low = Scenario::parse(&format!("{GRID}tracks = [\"low\"]\n{amp}"), "low.toml").unwrap();
+    let e = run_study(&low, &Synthetic, &dir.path().join("low"), &req(1, false)).unwrap_err();
+    assert!(e.to_string().contains("study.tracks"), "{e}");
+    let s = Scenario::parse(&format!("{GRID}{amp}"), "amp.toml").unwrap();
+    let out = dir.path().join("amp");
+    run_study(&s, &Synthetic, &out, &req(2, false)).unwrap();
+    let meta = std::fs::read_to_string(out.join("study.json")).unwrap();
+    assert!(meta.contains("thesis-table-6.5"), "{meta}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("rescaled to its peak in the thesis' Table 6.5"));
+    let e = run_study(&scenario(), &Synthetic, &out, &req(2, true)).unwrap_err();
+    assert!(e.to_string().contains("irregularity amplitude"), "{e}");
+}
+
 fn railsafe() -> Command {
     Command::new(env!("CARGO_BIN_EXE_railsafe"))
 }
