@@ -243,3 +243,38 @@ fn cli_run_accepts_the_contact_search_mode() {
     assert!(err.contains("online"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// The default scenario's T = 310 y earthquake at offset 2 (one car, 350 km/h) pushes the left
+// wheels into flange-root contact at t ≈ 8.5 s (relative lateral displacement 6–7 mm, contact
+// angle 0.4–0.56 rad), where the S1002 flange root and the UIC60 gauge corner are nearly
+// conformal (wheel curvature −0.68 … −0.9 of the rail's 1/13 mm). With the online concavity
+// ratio at 0.9 the same contact region was taken by the convex point in one Newton iteration and
+// by the concave search's (0.56 mm away, 46 mrad steeper) in the next, and Newton cycled between
+// them until the run failed at 8.49 s; with `ONLINE_CONCAVITY_RATIO` = 1 it runs. Reference: the
+// table mode (Appendix A law) over the same 9 s: peaks agree within 15 % (measured
+// max Q 4.5 %, min Q 8.6 %, max |Y| 4.4 %, both with flange contact).
+#[test]
+fn online_mode_runs_earthquake_flange_root_contact() {
+    let mut s = Scenario::builtin();
+    s.train.cars = 1;
+    s.solver.duration_s = Some(9.0);
+    let opt = RunOptions {
+        offset_index: 2,
+        ..Default::default()
+    };
+    let peaks = |mode| {
+        let mut s = s.clone();
+        s.solver.contact_search = mode;
+        let r = simulate_full(&s, &opt, false).unwrap();
+        assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+        let flange = r.history.wheels.iter().any(|w| w.contact.iter().any(|&c| c == 2));
+        (r.summary.max_Q_N, r.summary.min_Q_N, r.summary.max_abs_Y_N, flange)
+    };
+    let (on, tab) = (peaks(ContactSearch::Online), peaks(ContactSearch::Table));
+    println!("online {on:?}\ntable  {tab:?}");
+    assert!(on.3 && tab.3, "flange contact in both modes");
+    for (a, b) in [(on.0, tab.0), (on.1, tab.1), (on.2, tab.2)] {
+        assert!((a / b - 1.0).abs() < 0.15, "{a} vs {b}");
+    }
+}
+

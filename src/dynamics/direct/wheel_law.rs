@@ -150,13 +150,20 @@ pub struct OnlineGeometry {
 }
 
 /// Concavity ratio of the online search in the dynamics ([`SearchSettings::concavity_ratio`],
-/// raised from its default 0.9): a convex Newton point is kept up to a conformal contact
-/// (wheel hollowness = rail crown curvature, relative curvature B → 0, where Hertz still applies
-/// with the floor of [`crate::contact::geometry::elastic::MIN_B_OVER_A`]). (With the default 0.9 the S1002
-/// tread point on the UIC60 crown (κ_w ≈ −0.9 κ_r near y ≈ ±1 mm) flips between the convex and
-/// the discretised concave search under sub-micrometre pose changes, a force discontinuity on
-/// which the dynamic Newton cycles.
-pub const ONLINE_CONCAVITY_RATIO: f64 = 0.9;
+/// raised from the geometry's default 0.9 to the conformal limit 1): a convex Newton point is
+/// kept while it is a local maximum of the overlap, i.e. while the wheel's hollowness stays below
+/// the rail's crown curvature (relative curvature B > 0; Hertz near B → 0 with the floor
+/// [`ONLINE_MIN_B_OVER_A`]); beyond it the stationary point is a local minimum of the overlap and
+/// the concave search takes over. Why not lower: in a band below 1 a valid point is handed to the
+/// discretised concave search or kept depending on the iterate, and near-conformal contacts lie
+/// in that band. Measured: on the S1002 flange root against the UIC60 gauge corner (wheel
+/// curvature −0.68 … −0.9 of the rail's 1/13 mm) under the default scenario's T = 310 y
+/// earthquake (offset 2) the convex point (accepted at 0.897) and the concave search's point
+/// 0.56 mm away (46 mrad steeper, 8.7 kN more normal force) alternated between Newton iterations,
+/// a 2-cycle at 3.9e-5 / 4.6e-5 m that failed the run at t = 8.49 s with 0.9; with 1 it runs
+/// (test `online_mode_runs_earthquake_flange_root_contact`). The same flip had been seen on the
+/// S1002 tread against the UIC60 crown (κ_w ≈ −0.9 κ_r near y ≈ ±1 mm).
+pub const ONLINE_CONCAVITY_RATIO: f64 = 1.0;
 
 /// Tolerance of the convex Newton search in the dynamics [m] (the geometry default is 1e-10):
 /// the contact angle's error from the stopping point (κ·Δs ≈ 1e-9 rad at 1e-10 m) moves the lateral
