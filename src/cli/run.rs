@@ -53,7 +53,7 @@ pub struct Args {
     #[arg(long)]
     pub quiet: bool,
     /// Contact-search mode (overrides `solver.contact_search`): `table` (lookup table, one point
-    /// per wheel) or `online` (contact search at each Newton iteration, up to two points per wheel).
+    /// per wheel) or `online` (contact search at each Newton iteration, up to three points per wheel: tread, a second tread lobe, flange).
     #[arg(long, value_enum)]
     pub contact_search: Option<ContactSearchArg>,
     /// Irregularity amplitude (overrides `excitation.irregularity.amplitude`): `psd` (as

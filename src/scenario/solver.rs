@@ -10,8 +10,8 @@ pub enum ContactSearch {
     /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast): one
     /// contact point per wheel, fixed Hertz curvatures (`rail_crown_radius_m`, wheel radius).
     Table,
-    /// Online search (§4.3.2) at every evaluation of the law: up to two contact points per
-    /// wheel (tread + flange), each with its own penetration, contact angle, rolling radius and
+    /// Online search (§4.3.2) at every evaluation of the law: up to three contact points per
+    /// wheel (tread, a second tread lobe, flange), each with its own penetration, contact angle, rolling radius and
     /// Hertz constants from its local curvatures; warm-started from the previous step, the flange
     /// jump predicted by the lookup table. Slower (see `src/validate/rtri.rs` for measured ratios).
     Online,
@@ -66,7 +66,7 @@ pub struct SolverConfig {
     /// the viaduct (needed for a train at rest).
     pub duration_s: Option<f64>,
     /// Contact-search mode of the time integration: "table" (default, lookup-table
-    /// interpolation) or "online" (contact search at each Newton iteration, up to two points per
+    /// interpolation) or "online" (contact search at each Newton iteration, up to three points per
     /// wheel); see [`ContactSearch`].
     pub contact_search: ContactSearch,
     /// Velocity tangent of the creep forces in the Newton matrix: "consistent" (default, the creep

@@ -1,6 +1,7 @@
 //! Contact search mode `online` of the dynamics (issue 10): the wheel law from the online search
-//! (thesis §4.3.2, up to two points per wheel) against the table law (Appendix A), flange contact,
-//! a short passage in both modes and the `railsafe run` option.
+//! (thesis §4.3.2, up to three points per wheel: tread, a second tread lobe, flange) against the table law (Appendix A), flange contact,
+//! two-point tread contact, a short passage in both modes, an earthquake passage into flange-root
+//! contact, and the `railsafe run` option.
 
 use railsafe::contact::geometry::{ContactTable, ElasticMaterial};
 use railsafe::contact::mechanics::hertz::HertzConstants;
@@ -61,8 +62,9 @@ fn disp_at(table: &ContactTable, side: usize, y_axle: f64, approach: f64) -> [f6
     ]
 }
 
-// Single tread contact (wheelset within ±3 mm of the centre, 50 µm vertical approach): the online
-// law finds one loaded tread point whose contact angle is the table's within 5 mrad and whose
+// Tread contact (wheelset within ±3 mm of the centre, 50 µm vertical approach): the online
+// law finds a loaded tread point (and possibly a second tread lobe, `tread_second`) whose contact
+// angle is the table's within 5 mrad and whose
 // vertical approach is the table's within 3 µm (the table is the rigid wheelset's contact,
 // interpolated in y; the search is exact at the pose). The normal forces differ by the Hertz
 // constants only: table mode uses fixed curvatures (wheel radius, 300 mm rail crown), the online
@@ -90,16 +92,22 @@ fn online_law_agrees_with_table_on_the_tread() {
                 fo.approach,
                 fo.points
             );
-            assert_eq!(fo.points, 1, "side {side} y {y}");
+            // the tread point is the table's; a second tread lobe may carry load as well (at
+            // y = 0 the S1002/UIC60 overlap at 50 µm has a second minimum 10.6 mm further in,
+            // 41 µm deep, joined to the first: share 0.17)
+            let tread = c.contact.tread.expect("a tread point");
             assert_eq!(fo.flag, 1);
-            assert_eq!(c.contacts().count(), 1);
-            assert!((fo.angle - ft.angle).abs() < 5e-3, "side {side} y {y}");
+            assert!(c.contact.flange.is_none_or(|p| !p.in_contact()));
+            assert!((1..=2).contains(&fo.points), "side {side} y {y}");
+            assert!((tread.contact_angle - ft.angle).abs() < 5e-3, "side {side} y {y}");
             assert!((fo.approach - 5e-5).abs() < 3e-6, "side {side} y {y}");
             let ratio = fo.normal / ft.normal;
             assert!((0.3..3.0).contains(&ratio), "{ratio}");
-            // the lateral/vertical force ratio is −s tan δ in both modes
-            let s = if side == 0 { 1.0 } else { -1.0 };
-            assert!((fo.f[1] / fo.f[2] + s * fo.angle.tan()).abs() < 1e-9);
+            if fo.points == 1 {
+                // the lateral/vertical force ratio is −s tan δ in both modes
+                let s = if side == 0 { 1.0 } else { -1.0 };
+                assert!((fo.f[1] / fo.f[2] + s * fo.angle.tan()).abs() < 1e-9);
+            }
         }
     }
 }
@@ -251,8 +259,11 @@ fn cli_run_accepts_the_contact_search_mode() {
 // ratio at 0.9 the same contact region was taken by the convex point in one Newton iteration and
 // by the concave search's (0.56 mm away, 46 mrad steeper) in the next, and Newton cycled between
 // them until the run failed at 8.49 s; with `ONLINE_CONCAVITY_RATIO` = 1 it runs. Reference: the
-// table mode (Appendix A law) over the same 9 s: peaks agree within 15 % (measured
-// max Q 4.5 %, min Q 8.6 %, max |Y| 4.4 %, both with flange contact).
+// table mode (Appendix A law) over the same 9 s: peaks agree within 20 % (measured: single-point
+// online law max Q +4.5 %, min Q −8.6 %, max |Y| −4.4 %; with the second tread lobe
+// (`tread_second`) +14.6 %, −8.5 %, −4.8 %; both modes with flange contact). The band is that of
+// two contact models in flange-root contact: the table's one point with fixed Hertz constants
+// against the online law's points with their local curvatures, the second lobe loaded as well.
 #[test]
 fn online_mode_runs_earthquake_flange_root_contact() {
     let mut s = Scenario::builtin();
@@ -274,7 +285,52 @@ fn online_mode_runs_earthquake_flange_root_contact() {
     println!("online {on:?}\ntable  {tab:?}");
     assert!(on.3 && tab.3, "flange contact in both modes");
     for (a, b) in [(on.0, tab.0), (on.1, tab.1), (on.2, tab.2)] {
-        assert!((a / b - 1.0).abs() < 0.15, "{a} vs {b}");
+        assert!((a / b - 1.0).abs() < 0.2, "{a} vs {b}");
     }
 }
 
+
+// Two-point tread contact (`WheelContact::tread_second`): at y = 0.6 mm the S1002/UIC60 tread
+// has two gap minima (contact angles ≈ 0.026 and 0.064 rad), and a roll sweep of the wheel
+// (−0.6 … −0.2 mrad in 0.005 mrad steps, 50 µm approach) makes the other one the deepest. The
+// single deepest point (the law before, recomputed here from the candidates with the online
+// Hertz constants) jumps there by more than 8 kN in one step; the law with both points (the
+// second by its share, `saddle_share` in search.rs) changes by less than 2 kN per step, i.e.
+// a slope below the Hertz stiffness 1.5 N/δ ≈ 1.5e9 N/m over the 3.75 µm a step moves the
+// contact (measured: largest single-point jump 10.6 kN; largest step of the law 0.92 kN).
+#[test]
+fn two_point_tread_contact_keeps_the_law_continuous() {
+    let t = table();
+    let (_tab, onl) = laws(&t);
+    let g = onl.online.as_ref().unwrap();
+    let material = ElasticMaterial::from_shear(82e9, 0.28);
+    let single = |c: &railsafe::contact::geometry::search::WheelContact| {
+        let p = c.deepest().unwrap();
+        let a = 0.5 * (p.curvatures.wheel_x + p.curvatures.rail_x);
+        let b = (0.5 * (p.curvatures.wheel_y + p.curvatures.rail_y)).max(0.3 * a);
+        HertzConstants::new(a, b, material.young, material.nu, "test")
+            .unwrap()
+            .normal_force(p.penetration)
+            .0
+    };
+    let mut warm = OnlineWarm::default();
+    let (mut last, mut last_single) = (f64::NAN, f64::NAN);
+    let (mut law_step, mut single_step, mut two) = (0.0f64, 0.0f64, 0);
+    for k in -120..=-40 {
+        let mut d6 = disp_at(&t, 0, 0.6e-3, 5e-5);
+        d6[5] += k as f64 * 0.005e-3;
+        let (fo, c, _) = wheel_force_online(&onl, g, 0, 0.0, &d6, &[0.0; 4], &warm).unwrap();
+        let n1 = single(&c.contact);
+        if k > -120 {
+            law_step = law_step.max((fo.normal - last).abs());
+            single_step = single_step.max((n1 - last_single).abs());
+        }
+        two += (fo.points == 2) as usize;
+        (last, last_single) = (fo.normal, n1);
+        warm = c.warm();
+    }
+    println!("largest step: law {law_step:.0} N, single point {single_step:.0} N; {two} poses with two points");
+    assert!(single_step > 8e3, "{single_step}");
+    assert!(law_step < 2e3, "{law_step}");
+    assert!(two > 40, "{two}");
+}

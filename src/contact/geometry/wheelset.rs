@@ -240,6 +240,8 @@ fn equilibrium_from(
         let mut rows = [[0.0; 3]; 2];
         let mut res = [WheelContact {
             tread: None,
+            tread_second: None,
+            tread_second_share: 1.0,
             flange: None,
             status: SearchStatus::NoContact,
         }; 2];

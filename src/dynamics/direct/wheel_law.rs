@@ -57,7 +57,8 @@ pub struct WheelForce {
     /// Contact flag: 0 none, 1 tread, 2 flange (a loaded point with |contact angle| >
     /// [`FLANGE_ANGLE`]).
     pub flag: u8,
-    /// Number of loaded contact points (0, 1; up to 2 in online mode: tread + flange). Default 0.
+    /// Number of loaded contact points (0, 1; up to 3 in online mode: tread, a second tread
+    /// lobe, flange). Default 0.
     pub points: u8,
 }
 
@@ -124,8 +125,8 @@ impl<'a> LawData<'a> {
 }
 
 /// The online contact search of the dynamics (thesis §4.3.2, `contact_search = "online"`): each
-/// wheel's contact points from [`search_wheel`] at its pose relative to its rail, up to two per
-/// wheel (tread + flange), each with its own penetration, contact angle, rolling radius and Hertz
+/// wheel's contact points from [`search_wheel`] at its pose relative to its rail, up to three per
+/// wheel (tread, a second tread lobe where the tread has two gap minima near contact, flange), each with its own penetration, contact angle, rolling radius and Hertz
 /// constants from its local curvatures (eqs. 4.32–4.35, 4.40).
 pub struct OnlineGeometry {
     /// Profiles and their placement (gauge, flange-back spacing, r0) of `[contact.geometry]`.
@@ -193,6 +194,12 @@ impl OnlineGeometry {
         let mut ws = SearchWorkspace::default();
         let e = equilibrium(&setup, 0.0, 0.0, 0.0, None, &settings, &mut ws)?;
         let z_centre = Side::BOTH.map(|side| setup.wheel_pose(side, 0.0, e.z, e.roll, 0.0).z);
+        // the law loads a second tread lobe (the centred equilibrium above is the rigid
+        // single-point one, as the table's)
+        let settings = SearchSettings {
+            two_point_tread: true,
+            ..settings
+        };
         Ok(OnlineGeometry {
             setup,
             settings,
@@ -239,6 +246,7 @@ impl OnlineGeometry {
         OnlineWarm {
             start: WarmStart {
                 tread: prev.start.tread.or(pred.tread),
+                tread_second: prev.start.tread_second,
                 flange: prev.start.flange.or(pred.flange),
                 from_table: false,
             },
@@ -254,9 +262,9 @@ pub struct OnlineContact {
 }
 
 impl OnlineContact {
-    /// The points in contact (up to two: tread, flange).
+    /// The points that carry load (up to three: tread, second tread lobe, flange).
     pub fn contacts(&self) -> impl Iterator<Item = &ContactPoint> {
-        self.contact.contacts()
+        self.contact.loaded().map(|(p, _)| p)
     }
     /// Warm start of the next evaluation.
     pub fn warm(&self) -> OnlineWarm {
@@ -308,7 +316,7 @@ pub type SearchFailure = String;
 
 /// The online law of one wheel: contact search at the wheel's pose from `warm`, each point's
 /// Hertz normal force `N = K_h δ^{3/2}` (eq. 4.39, K_h from its curvatures, eq. 4.40) and creep
-/// forces as in [`wheel_force`]; the forces of the (up to two) points are summed. The vertical
+/// forces as in [`wheel_force`]; the forces of the (up to three) points are summed. The vertical
 /// approach reported is the tread candidate's (the deepest one without tread candidate),
 /// `δ_n / cos δ`; the angle is the one of the point with the largest normal force. Also returns
 /// the loaded points (tread, flange order of [`WheelContact::contacts`]).
@@ -320,7 +328,7 @@ pub fn wheel_force_online(
     disp: &[f64; 6],
     vel: &[f64; 4],
     warm: &OnlineWarm,
-) -> std::result::Result<(WheelForce, OnlineContact, [Option<PointLoad>; 2]), SearchFailure> {
+) -> std::result::Result<(WheelForce, OnlineContact, [Option<PointLoad>; 3]), SearchFailure> {
     let t0 = Instant::now();
     let pose = g.pose(side_index, disp);
     let c = search_wheel(
@@ -349,10 +357,10 @@ pub fn wheel_force_online(
         out.angle = p.contact_angle;
     }
     let c = OnlineContact { contact: c };
-    let mut loads: [Option<PointLoad>; 2] = [None, None];
-    for (k, p) in c.contacts().enumerate().take(2) {
+    let mut loads: [Option<PointLoad>; 3] = [None; 3];
+    for (k, (p, pen)) in c.contact.loaded().enumerate().take(3) {
         let hertz = online_hertz(p, &g.material).map_err(|e| e.to_string())?;
-        let (normal, _) = hertz.normal_force(p.penetration);
+        let (normal, _) = hertz.normal_force(pen);
         if normal > 0.0 {
             let load = PointLoad {
                 hertz,
@@ -408,9 +416,7 @@ pub fn wheel_force_tangent_online(
     // A concave point cannot be warm-started: search the perturbed poses fully then.
     let concave = c0
         .contact
-        .tread
-        .iter()
-        .chain(c0.contact.flange.iter())
+        .candidates()
         .any(|p| p.method == SearchMethod::Concave);
     let mut fd_warm = c0.warm();
     fd_warm.start.from_table = !concave;
