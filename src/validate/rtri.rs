@@ -32,8 +32,8 @@
 //! Contact search (`contact_search`, default "table"): the detail run BS L = 20 m shows no flange
 //! contact in either mode (measured, 2-core machine, spans [20], speeds [300, 400] km/h): table
 //! mode max |Y| of the first wheelset 12.6 kN at 300 km/h and 14.6 kN at 400 km/h, 0 flange steps;
-//! online mode (up to two points per wheel) 11.5 kN and 10.7 kN, 0 flange steps, about 10× the wall
-//! time (3.0 s vs 0.3 s for the two runs). So the missing flange impacts are not the table's single
+//! online mode 11.5 kN and 10.7 kN, 0 flange steps, about 10× the wall time (3.0 s vs 0.3 s for
+//! the two runs; measured before the online law's second tread lobe and concavity ratio 1). So the missing flange impacts are not the table's single
 //! contact point: the relative lateral wheelset displacement stays below the flange jump of the
 //! S1002/UIC60 pair (≈ 5.7–6.3 mm), and the case keeps table mode.
 //!
