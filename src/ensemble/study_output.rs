@@ -392,13 +392,14 @@ fn inputs(s: &mut String, man: &Manifest) {
     let _ = writeln!(
         s,
         "Each realisation: one passage of {} car(s) at the cell's speed ({} km/h) over the \
-         viaduct, its own track-irregularity profile (quality `{}`), its own artificial \
+         viaduct, its own track-irregularity profile (quality `{}`, amplitude `{}`), its own artificial \
          accelerogram scaled to the cell's intensity ({} m/s²; spectrum shape of T = {} years), \
          and a time offset drawn uniformly over the feasible range of eq. (6.1) ({} steps); \
          {}. Safety rules `{}`.\n",
         get(&["train", "cars"]),
         speeds.join(", "),
         get(&["excitation", "irregularity", "quality"]),
+        get(&["excitation", "irregularity", "amplitude"]),
         levels.join(", "),
         get(&["excitation", "seismic", "return_period_years"]),
         cfg.offset_resolution,

@@ -236,6 +236,7 @@ fn shards_merge_and_resume_reproduce_the_unsharded_run_and_its_fragility() {
         "{report}"
     );
     assert!(report.contains("common random numbers"), "{report}");
+    assert!(report.contains("amplitude `psd`"), "{report}");
     let reference = read(&full.join("realisations.csv"));
     assert_eq!(reference.lines().count(), 721);
 
