@@ -53,32 +53,15 @@ pub struct Args {
     #[arg(long)]
     pub quiet: bool,
     /// Contact-search mode (overrides `solver.contact_search`): `table` (lookup table, one point
-    /// per wheel) or `online` (contact search at each Newton iteration, up to three points per wheel: tread, a second tread lobe, flange).
+    /// per wheel) or `online` (contact search at each Newton iteration, up to three points per
+    /// wheel: tread, a second tread lobe, flange).
     #[arg(long, value_enum)]
     pub contact_search: Option<ContactSearchArg>,
     /// Irregularity amplitude (overrides `excitation.irregularity.amplitude`): `psd` (as
     /// synthesised from the PSDs) or `thesis-table-6.5` (rescaled to the peaks of the thesis'
     /// Table 6.5 for the scenario's track quality, high or alert).
     #[arg(long, value_enum)]
-    pub irregularity_amplitude: Option<AmplitudeArg>,
-}
-
-/// Values of `--irregularity-amplitude` (`excitation.irregularity.amplitude`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum AmplitudeArg {
-    Psd,
-    #[value(name = "thesis-table-6.5")]
-    ThesisTable65,
-}
-
-impl AmplitudeArg {
-    /// The scenario value.
-    pub fn amplitude(self) -> Amplitude {
-        match self {
-            AmplitudeArg::Psd => Amplitude::Psd,
-            AmplitudeArg::ThesisTable65 => Amplitude::ThesisTable65,
-        }
-    }
+    pub irregularity_amplitude: Option<Amplitude>,
 }
 
 /// Values of `--contact-search`.
@@ -103,7 +86,7 @@ pub fn run(a: Args) -> Result<()> {
         None => {}
     }
     if let Some(amp) = a.irregularity_amplitude {
-        scenario.excitation.irregularity.amplitude = amp.amplitude();
+        scenario.excitation.irregularity.amplitude = amp;
     }
     let options = RunOptions {
         speed_kmh: a.speed_kmh,

@@ -48,7 +48,7 @@ pub struct Args {
     /// synthesised from the PSDs) or `thesis-table-6.5` (each track quality's profiles rescaled
     /// to the peaks of the thesis' Table 6.5; the study's tracks must be high and/or alert).
     #[arg(long, value_enum)]
-    pub irregularity_amplitude: Option<super::run::AmplitudeArg>,
+    pub irregularity_amplitude: Option<crate::excitation::config::Amplitude>,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -57,7 +57,7 @@ pub fn run(a: Args) -> Result<()> {
         None => Scenario::builtin(),
     };
     if let Some(amp) = a.irregularity_amplitude {
-        scenario.excitation.irregularity.amplitude = amp.amplitude();
+        scenario.excitation.irregularity.amplitude = amp;
     }
     if let Some(m) = &a.method {
         scenario.study.method = match m.as_str() {

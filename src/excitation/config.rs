@@ -38,8 +38,8 @@ pub enum PsdFamily {
     Table,
 }
 
-/// Amplitude of the generated irregularity profiles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+/// Amplitude of the generated irregularity profiles (also the values of `--irregularity-amplitude`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Amplitude {
     /// As synthesised from the PSD (standard deviation √∫S dΩ over the band); the default.
@@ -50,6 +50,7 @@ pub enum Amplitude {
     /// 1.27× larger in standard deviation than √∫S dΩ of eq. (3.6) (see
     /// `irregularity/psd.rs`); this reproduces their size for comparisons with its results.
     #[serde(rename = "thesis-table-6.5")]
+    #[value(name = "thesis-table-6.5")]
     ThesisTable65,
 }
 
@@ -382,8 +383,8 @@ mod tests {
         assert_eq!(parse("").unwrap().rescale, [None; 4]);
         let e = parse("amplitude = \"thesis-table-6.5\"\nquality = \"low\"\n").unwrap_err();
         assert!(e.to_string().contains("amplitude"), "{e}");
-        let e = parse("amplitude = \"thesis-table-6.5\"\nrescale_std_mm = [1, 1, 1, 1]\n")
-            .unwrap_err();
+        let e =
+            parse("amplitude = \"thesis-table-6.5\"\nrescale_std_mm = [1, 1, 1, 1]\n").unwrap_err();
         assert!(e.to_string().contains("rescale_std_mm"), "{e}");
     }
 }

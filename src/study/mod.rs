@@ -22,8 +22,6 @@ pub mod runs_csv;
 pub use config::{Grid, Intensity, Method, RunKey, StudyConfig, StudyPreset};
 pub use deterministic::RunControl;
 
-use crate::excitation::config::Amplitude;
-use crate::excitation::irregularity::TrackQuality;
 use crate::dynamics::history::RunEngine;
 use crate::error::{Error, Result};
 use crate::safety::Preset;
@@ -103,42 +101,40 @@ pub fn run_deterministic(
     let grid = cfg.grid(req.preset, file)?;
     let rules = scenario.safety.rules(req.safety_preset, file)?;
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
-    let amplitude = scenario.excitation.irregularity.amplitude;
-    if amplitude == Amplitude::ThesisTable65 {
-        if let Some(t) = grid
-            .tracks
-            .iter()
-            .find(|t| !matches!(t, TrackQuality::High | TrackQuality::Alert))
-        {
-            return Err(Error::input(
-                file,
-                "study.tracks",
-                format!(
-                    "irregularity amplitude thesis-table-6.5 has peaks for high and alert only, \
-                     not for {t:?}"
-                ),
-            ));
-        }
+    // every track of the grid must have valid irregularity settings (e.g. the thesis amplitude
+    // exists for high and alert only), checked before any run
+    let irr = &scenario.excitation.irregularity;
+    for &t in &grid.tracks {
+        let mut at_track = irr.clone();
+        at_track.quality = t;
+        at_track
+            .options()
+            .map_err(|e| Error::input(file, "study.tracks", format!("track {t:?}: {e}")))?;
     }
-    let meta = serde_json::json!({ "scenario": file, "grid": grid, "rules": rules, "amplitude": amplitude });
+    let amplitude = irr.amplitude;
+    let meta =
+        serde_json::json!({ "scenario": file, "grid": grid, "rules": rules, "irregularity": irr });
     let meta_path = out.join("study.json");
     if req.control.resume && meta_path.exists() {
         let old: serde_json::Value = std::fs::read_to_string(&meta_path)
             .ok()
             .and_then(|t| serde_json::from_str(&t).ok())
             .unwrap_or_default();
-        // (folders written before the amplitude key existed hold psd profiles)
-        let old_amplitude = old.get("amplitude").cloned().unwrap_or(serde_json::json!("psd"));
+        // the finished runs depend on the irregularity settings too (folders written before
+        // they were recorded are not checked for them)
+        let irregularity_differs = old
+            .get("irregularity")
+            .is_some_and(|o| Some(o) != meta.get("irregularity"));
         if old.get("grid") != meta.get("grid")
             || old.get("rules") != meta.get("rules")
-            || Some(&old_amplitude) != meta.get("amplitude")
+            || irregularity_differs
         {
             return Err(Error::input(
                 meta_path.display().to_string(),
                 "grid",
-                "the study in this folder has another grid, other safety rules or another \
-                 irregularity amplitude; resume it with the same scenario and presets, or use \
-                 another --out",
+                "the study in this folder has another grid, other safety rules or other \
+                 track-irregularity settings (e.g. another irregularity amplitude); resume it \
+                 with the same scenario and presets, or use another --out",
             ));
         }
     }
