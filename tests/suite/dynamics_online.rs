@@ -99,7 +99,10 @@ fn online_law_agrees_with_table_on_the_tread() {
             assert_eq!(fo.flag, 1);
             assert!(c.contact.flange.is_none_or(|p| !p.in_contact()));
             assert!((1..=2).contains(&fo.points), "side {side} y {y}");
-            assert!((tread.contact_angle - ft.angle).abs() < 5e-3, "side {side} y {y}");
+            assert!(
+                (tread.contact_angle - ft.angle).abs() < 5e-3,
+                "side {side} y {y}"
+            );
             assert!((fo.approach - 5e-5).abs() < 3e-6, "side {side} y {y}");
             let ratio = fo.normal / ft.normal;
             assert!((0.3..3.0).contains(&ratio), "{ratio}");
@@ -278,8 +281,17 @@ fn online_mode_runs_earthquake_flange_root_contact() {
         s.solver.contact_search = mode;
         let r = simulate_full(&s, &opt, false).unwrap();
         assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
-        let flange = r.history.wheels.iter().any(|w| w.contact.iter().any(|&c| c == 2));
-        (r.summary.max_Q_N, r.summary.min_Q_N, r.summary.max_abs_Y_N, flange)
+        let flange = r
+            .history
+            .wheels
+            .iter()
+            .any(|w| w.contact.iter().any(|&c| c == 2));
+        (
+            r.summary.max_Q_N,
+            r.summary.min_Q_N,
+            r.summary.max_abs_Y_N,
+            flange,
+        )
     };
     let (on, tab) = (peaks(ContactSearch::Online), peaks(ContactSearch::Table));
     println!("online {on:?}\ntable  {tab:?}");
@@ -288,7 +300,6 @@ fn online_mode_runs_earthquake_flange_root_contact() {
         assert!((a / b - 1.0).abs() < 0.2, "{a} vs {b}");
     }
 }
-
 
 // Two-point tread contact (`WheelContact::tread_second`): at y = 0.6 mm the S1002/UIC60 tread
 // has two gap minima (contact angles ≈ 0.026 and 0.064 rad), and a roll sweep of the wheel

@@ -142,7 +142,7 @@ pub fn solve_regions(
 
 /// Vertical overlap of the wheel trace point `s` with the rail (negative when above it).
 #[inline]
-fn overlap(rail: &Profile, wheel: &Profile, pose: &PoseTrig, s: f64) -> (f64, f64) {
+pub(super) fn overlap(rail: &Profile, wheel: &Profile, pose: &PoseTrig, s: f64) -> (f64, f64) {
     let (y, z) = pose.trace_yz(wheel, s);
     if rail.contains(y) {
         (z - rail.z(y), y)

@@ -129,7 +129,11 @@ impl WheelContact {
         self.tread
             .iter()
             .map(|p| (p, p.penetration))
-            .chain(self.tread_second.iter().map(move |p| (p, p.penetration * share)))
+            .chain(
+                self.tread_second
+                    .iter()
+                    .map(move |p| (p, p.penetration * share)),
+            )
             .chain(self.flange.iter().map(|p| (p, p.penetration)))
             .filter(|(_, d)| *d > 0.0)
     }
@@ -228,22 +232,21 @@ pub fn search_wheel(
         ) {
             PartOutcome::Point(p, p2) => {
                 out[k] = Some(p);
-                if part == WheelPart::Tread {
-                    second = p2;
-                }
+                second = second.or(p2); // only the tread reports one
             }
             PartOutcome::Concave => need_concave = true,
             PartOutcome::Outside => {}
             PartOutcome::Failed => failed += 1,
         }
     }
-    // Two parts converging onto the same point near the split: keep one.
+    // Two parts (or the second tread point and the flange) converging onto the same point near
+    // the split: keep one.
+    let same_point = |a: &ContactPoint, b: &ContactPoint| (a.s_wheel - b.s_wheel).abs() < 1e-4;
     if let (Some(a), Some(b)) = (out[0], out[1]) {
-        if (a.s_wheel - b.s_wheel).abs() < 1e-4 {
+        if same_point(&a, &b) {
             out[if a.penetration >= b.penetration { 1 } else { 0 }] = None;
         }
     }
-    let same_point = |a: &ContactPoint, b: &ContactPoint| (a.s_wheel - b.s_wheel).abs() < 1e-4;
     if second.is_some_and(|q| out[1].is_some_and(|f| same_point(&q, &f))) {
         second = None;
     }
@@ -287,7 +290,12 @@ pub fn search_wheel(
         (Some(t), Some(q)) => saddle_share(rail, wheel, &trig, &t, &q),
         _ => 1.0,
     };
-    let status = if out.iter().flatten().chain(second.iter()).any(|p| p.in_contact()) {
+    let status = if out
+        .iter()
+        .flatten()
+        .chain(second.iter())
+        .any(|p| p.in_contact())
+    {
         SearchStatus::Contact
     } else if failed == 2 && out.iter().all(|p| p.is_none()) {
         SearchStatus::LostConvergence
@@ -324,14 +332,7 @@ fn saddle_share(
     first: &ContactPoint,
     second: &ContactPoint,
 ) -> f64 {
-    let overlap = |s: f64| {
-        let (y, z) = trig.trace_yz(wheel, s);
-        if rail.contains(y) {
-            z - rail.z(y)
-        } else {
-            f64::NEG_INFINITY
-        }
-    };
+    let overlap = |s: f64| concave::overlap(rail, wheel, trig, s).0;
     let (v1, v2) = (overlap(first.s_wheel), overlap(second.s_wheel));
     if !(v2 > 0.0 && v1 > 0.0) {
         return 1.0;

@@ -126,8 +126,9 @@ impl<'a> LawData<'a> {
 
 /// The online contact search of the dynamics (thesis §4.3.2, `contact_search = "online"`): each
 /// wheel's contact points from [`search_wheel`] at its pose relative to its rail, up to three per
-/// wheel (tread, a second tread lobe where the tread has two gap minima near contact, flange), each with its own penetration, contact angle, rolling radius and Hertz
-/// constants from its local curvatures (eqs. 4.32–4.35, 4.40).
+/// wheel (tread, a second tread lobe where the tread has two gap minima near contact, flange),
+/// each with its own penetration, contact angle, rolling radius and Hertz constants from its
+/// local curvatures (eqs. 4.32–4.35, 4.40).
 pub struct OnlineGeometry {
     /// Profiles and their placement (gauge, flange-back spacing, r0) of `[contact.geometry]`.
     pub setup: TrackSetup,
@@ -319,7 +320,7 @@ pub type SearchFailure = String;
 /// forces as in [`wheel_force`]; the forces of the (up to three) points are summed. The vertical
 /// approach reported is the tread candidate's (the deepest one without tread candidate),
 /// `δ_n / cos δ`; the angle is the one of the point with the largest normal force. Also returns
-/// the loaded points (tread, flange order of [`WheelContact::contacts`]).
+/// the loaded points (tread, second tread lobe, flange: the order of [`WheelContact::loaded`]).
 pub fn wheel_force_online(
     d: &LawData,
     g: &OnlineGeometry,
