@@ -170,3 +170,37 @@ fn flexibility_pool_is_reused_between_runs() {
     assert_eq!(second.summary.flexibility_solves, 0);
     assert_eq!(first.history, second.history);
 }
+
+// A train longer than the modelled track: two cars over one span (the modelled rails end 30 m
+// beyond each abutment). The second car starts on the rigid rail before the model and rolls onto
+// it, the first rolls off its far end. Reference: the static wheel load; without irregularities
+// the only dynamic loads are the two deck joints (measured Q/Q0 0.72–1.17 there). Before the end
+// blend (rail.rs) the free rail ends gave Q/Q0 = 0.27 on entry and a 4× impact, a 4 mm hop and
+// loss of contact on exit (8-car default train, 350 km/h). Tolerance: contact kept, Q/Q0 within
+// ±40 % everywhere.
+#[test]
+fn wheels_run_onto_and_off_the_modelled_track_without_impacts() {
+    let mut s = Scenario::builtin();
+    s.structure.viaduct.spans = 1;
+    s.train.cars = 2;
+    s.excitation.irregularity.enabled = false;
+    s.excitation.seismic.enabled = false;
+    let r = simulate_full(&s, &opts(350.0), false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let h = &r.history;
+    // the leading wheelset ends beyond the model end (x = 51 m), the trailing car started before it
+    let x_end = -8.0 + 350.0 / 3.6 * h.t[h.t.len() - 1];
+    assert!(x_end > 60.0, "{x_end}");
+    for w in &h.wheels {
+        for (i, q) in w.q_n.iter().enumerate() {
+            let r = q / w.static_load_n;
+            assert!(
+                (0.6..1.4).contains(&r) && w.contact[i] == 1,
+                "{} at t = {}: Q/Q0 = {r}, contact {}",
+                w.name(),
+                h.t[i],
+                w.contact[i]
+            );
+        }
+    }
+}

@@ -7,6 +7,16 @@
 //! its current abscissa x(t) = x₀ + V t. The force on the wheel F (from [`super::wheel_law`]) acts on
 //! the wheel and −F on the rail head, so the internal force is f = −Tᵀ F with T = ∂Δ/∂u, and the
 //! tangents are K_t = −Tᵀ ∂F/∂Δ D, C_t = −Tᵀ ∂F/∂Δ̇ D (forward differences of the law).
+//!
+//! Contact coordinates. A wheel sees its rail only through the rail-head displacement at its
+//! contact abscissa, q = (q_y, q_z) = N u_rail (the shape-function rows of [`super::rail`]), and
+//! loads it only through Nᵀ. So the forces and tangents are evaluated, and Newton iterates, on the
+//! contact coordinates c = P u_S: the vehicle equations of S, then q_y, q_z of each wheel on the FE
+//! rails: per wheel 2 unknowns instead of its rail element's 8 nodal ones (a car: 40 instead of
+//! 88; the 8-car train: 320 instead of 700). Exact: projecting the Newton system on S,
+//! (I + Z Pᵀ G P) δ = r, with P gives (I + P Z Pᵀ G) P δ = P r, the same iterates; the forces on S
+//! are Pᵀ f_c ([`TrainCoupling::expand_to_set`]), the flexibility P Z Pᵀ
+//! ([`TrainCoupling::project_flexibility`]).
 
 use super::rail::RailTrack;
 use super::wheel_law::{
@@ -39,7 +49,7 @@ pub struct WheelDef {
     pub static_load: f64,
 }
 
-/// Per-step maps of one wheel onto the coupled indices.
+/// Per-step maps of one wheel onto the contact coordinates (module docs).
 #[derive(Debug, Clone, Default)]
 struct WheelMap {
     disp: [Vec<(usize, f64)>; 5],
@@ -48,6 +58,11 @@ struct WheelMap {
     roll: Vec<(usize, f64)>,
     /// Element under the wheel (None = rigid rail).
     element: Option<usize>,
+    /// Contact index of q_y (q_z follows) when the wheel is on the FE rails.
+    q: Option<usize>,
+    /// Terms of q_y and q_z over S (coupled index, coefficient) and over the equations.
+    rail_set: [Vec<(usize, f64)>; 2],
+    rail_eqs: [Vec<(usize, f64)>; 2],
 }
 
 /// The coupling of all wheels.
@@ -62,13 +77,17 @@ pub struct TrainCoupling {
     vehicle_eqs: Vec<usize>,
     /// Current coupled set S (vehicle equations first, then rail equations).
     dofs: Vec<usize>,
+    /// Number of contact coordinates (module docs): the vehicle equations, then 2 per wheel on
+    /// the FE rails.
+    ncontact: usize,
     slot: Vec<u32>,
     maps: Vec<WheelMap>,
     /// Last evaluated force of each wheel.
     pub last: Vec<WheelForce>,
     /// The wheel forces of the last accepted state ([`Self::accept`]; empty before the first).
     accepted: Vec<WheelForce>,
-    /// Extra stiffness on the diagonal of S (static regularisation), by coupled index.
+    /// Extra stiffness on the diagonal (static regularisation), by contact coordinate (the vehicle
+    /// equations come first, as in S).
     pub diag_extra: Vec<f64>,
     /// Dead-load displacement of the structure (n; None = zero): the track is levelled after
     /// the structure has deflected under its own weight, so the rail-head reference position is
@@ -96,12 +115,6 @@ pub struct TrainCoupling {
     /// Online mode: the last contact-search failure (wheel and reason), for the step's error.
     pub search_failure: Option<String>,
 }
-
-/// Length [m] of the ramp over which the irregularities come in at each end of a viaduct's
-/// modelled rails ([`TrainCoupling`]'s irregularity taper). Shorter than the 2 m between the
-/// modelled track's start (−embankment_length = −30 m by default) and the trailing wheelset of one
-/// car started `lead_in_m` = 8 m before the abutment, so those runs see the full irregularities.
-pub const IRREGULARITY_RAMP_M: f64 = 1.5;
 
 /// Forces and tangents at the coupled DOFs.
 #[derive(Debug, Clone, Default)]
@@ -144,6 +157,7 @@ impl TrainCoupling {
             track,
             irr,
             dofs: vehicle_eqs.clone(),
+            ncontact: vehicle_eqs.len(),
             vehicle_eqs,
             slot: vec![u32::MAX; n],
             maps: vec![WheelMap::default(); nw],
@@ -168,6 +182,97 @@ impl TrainCoupling {
     /// Current coupled equations S.
     pub fn dofs(&self) -> &[usize] {
         &self.dofs
+    }
+
+    /// Number of contact coordinates (module docs; the vehicle equations of S come first).
+    pub fn ncontact(&self) -> usize {
+        self.ncontact
+    }
+
+    /// The wheel whose rail contact coordinates (q_y or q_z) include index `k`.
+    pub fn rail_wheel(&self, k: usize) -> Option<&WheelDef> {
+        self.maps
+            .iter()
+            .position(|m| m.q.is_some_and(|q| k == q || k == q + 1))
+            .map(|i| &self.wheels[i])
+    }
+
+    /// Contact coordinates `out` of a vector `x` over S (indexed like [`Self::dofs`]).
+    pub fn project_set(&self, x: &[f64], out: &mut Vec<f64>) {
+        let nv = self.vehicle_eqs.len();
+        out.clear();
+        out.extend_from_slice(&x[..nv]);
+        out.resize(self.ncontact, 0.0);
+        for m in &self.maps {
+            if let Some(q) = m.q {
+                for (a, terms) in m.rail_set.iter().enumerate() {
+                    out[q + a] = terms.iter().map(|&(k, c)| c * x[k]).sum();
+                }
+            }
+        }
+    }
+
+    /// Contact coordinates `out` of a full vector `x` (n equations).
+    pub fn project_full(&self, x: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.vehicle_eqs.iter().map(|&e| x[e]));
+        out.resize(self.ncontact, 0.0);
+        for m in &self.maps {
+            if let Some(q) = m.q {
+                for (a, terms) in m.rail_eqs.iter().enumerate() {
+                    out[q + a] = terms.iter().map(|&(e, c)| c * x[e]).sum();
+                }
+            }
+        }
+    }
+
+    /// Forces over S (`out`, indexed like [`Self::dofs`]) of forces `f` at the contact
+    /// coordinates: Pᵀ f.
+    pub fn expand_to_set(&self, f: &[f64], out: &mut Vec<f64>) {
+        let nv = self.vehicle_eqs.len();
+        out.clear();
+        out.extend_from_slice(&f[..nv]);
+        out.resize(self.dofs.len(), 0.0);
+        for m in &self.maps {
+            if let Some(q) = m.q {
+                for (a, terms) in m.rail_set.iter().enumerate() {
+                    for &(k, c) in terms {
+                        out[k] += c * f[q + a];
+                    }
+                }
+            }
+        }
+    }
+
+    /// The flexibility at the contact coordinates, `out = P Z Pᵀ`, of the flexibility `z` over S
+    /// (row-major, |S| × |S|); row-major ncontact × ncontact.
+    pub fn project_flexibility(&self, z: &[f64], out: &mut Vec<f64>) {
+        let (s, nc) = (self.dofs.len(), self.ncontact);
+        // rows of P: (coupled index, coefficient) terms of each contact coordinate
+        let mut rows: Vec<Vec<(usize, f64)>> = (0..self.vehicle_eqs.len())
+            .map(|k| vec![(k, 1.0)])
+            .collect();
+        rows.resize(nc, Vec::new());
+        for m in &self.maps {
+            if let Some(q) = m.q {
+                rows[q].clone_from(&m.rail_set[0]);
+                rows[q + 1].clone_from(&m.rail_set[1]);
+            }
+        }
+        out.clear();
+        out.resize(nc * nc, 0.0);
+        for (a, ra) in rows.iter().enumerate() {
+            for (b, rb) in rows.iter().enumerate() {
+                let mut sum = 0.0;
+                for &(i, ci) in ra {
+                    let zi = &z[i * s..(i + 1) * s];
+                    for &(j, cj) in rb {
+                        sum += ci * zi[j] * cj;
+                    }
+                }
+                out[a * nc + b] = sum;
+            }
+        }
     }
 
     /// Rail track.
@@ -197,14 +302,15 @@ impl TrainCoupling {
     }
 
     /// Factor on the irregularities at x: 1 on the modelled rails; on a viaduct's rigid rails
-    /// beyond them 0, with a half-cosine ramp over the first and last [`IRREGULARITY_RAMP_M`] of the
-    /// modelled rails (no step where the irregularities begin). Why: an irregular *rigid* rail
-    /// has no compliance under the wheel. At 340 km/h on the alert-limit profile the wheels of a
-    /// train started 600 m before the viaduct (an early earthquake offset, eq. 6.1) lost contact
-    /// in 792 of 886 steps and hopped up to 30 mm before reaching the modelled track, and then
-    /// derailed on the viaduct; the same passage started on the modelled embankment does not. A
-    /// rigid track everywhere (test rigs, `track = "rigid"`) keeps its irregularities (the RTRI
-    /// alignment is one). Runs whose wheels stay on the modelled rails are unaffected (factor 1).
+    /// beyond them 0, and near the ends of the modelled rails the FE rail's share
+    /// [`super::rail::end_weight`] (no step where the irregularities begin; they come in with the
+    /// compliance that carries them). Why: an irregular *rigid* rail has no compliance under the
+    /// wheel. At 340 km/h on the alert-limit profile the wheels of a train started 600 m before
+    /// the viaduct (an early earthquake offset, eq. 6.1) lost contact in 792 of 886 steps and
+    /// hopped up to 30 mm before reaching the modelled track, and then derailed on the viaduct;
+    /// the same passage started on the modelled embankment does not. A rigid track everywhere
+    /// (test rigs, `track = "rigid"`) keeps its irregularities (the RTRI alignment is one). Wheels
+    /// farther than [`super::rail::END_BLEND_M`] from the model ends see the full profile.
     fn irregularity_taper(&self, side: usize, x: f64) -> f64 {
         let Some(rail) = self.track.rails.get(side) else {
             return 1.0;
@@ -213,12 +319,10 @@ impl TrainCoupling {
             return 1.0;
         };
         let inside = (x - x0).min(x1 - x);
-        if inside >= IRREGULARITY_RAMP_M {
-            1.0
-        } else if inside <= 0.0 {
+        if inside < 0.0 {
             0.0
         } else {
-            0.5 - 0.5 * (std::f64::consts::PI * inside / IRREGULARITY_RAMP_M).cos()
+            super::rail::end_weight(inside)
         }
     }
 
@@ -244,11 +348,13 @@ impl TrainCoupling {
         for (k, &d) in self.dofs.iter().enumerate() {
             self.slot[d] = k as u32;
         }
+        let mut next_q = self.vehicle_eqs.len();
         for (i, p) in rail_points.into_iter().enumerate() {
             let w = &self.wheels[i];
             let (mut lat, mut vert) = self.deviation(w.side, self.x_of(i, t));
-            if p.element.is_none() && !self.track.rails.is_empty() {
-                vert += self.rigid_offset;
+            if !self.track.rails.is_empty() {
+                // the rigid rail's share of the level near and beyond the model ends (rail.rs)
+                vert += (1.0 - p.weight * p.weight) * self.rigid_offset;
             }
             if let Some(r) = &self.rail_reference {
                 lat += p.y.iter().map(|&(e, c)| c * r[e]).sum::<f64>();
@@ -261,31 +367,48 @@ impl TrainCoupling {
                 }
             };
             let m = &mut self.maps[i];
-            for v in m.disp.iter_mut() {
+            for v in m
+                .disp
+                .iter_mut()
+                .chain(&mut m.rail_set)
+                .chain(&mut m.rail_eqs)
+            {
                 v.clear();
             }
+            // the rail enters through its contact coordinates q_y, q_z (module docs)
+            m.q = (!p.y.is_empty() || !p.z.is_empty()).then(|| {
+                next_q += 2;
+                next_q - 2
+            });
             map(&w.point[0], 1.0, &mut m.disp[0]);
             map(&w.point[1], 1.0, &mut m.disp[1]);
-            map(&p.y, -1.0, &mut m.disp[1]);
             map(&w.point[2], 1.0, &mut m.disp[2]);
-            map(&p.z, -1.0, &mut m.disp[2]);
             map(&w.axle_y, 1.0, &mut m.disp[3]);
-            map(&p.y, -1.0, &mut m.disp[3]);
+            if let Some(q) = m.q {
+                m.disp[1].push((q, -1.0));
+                m.disp[2].push((q + 1, -1.0));
+                m.disp[3].push((q, -1.0));
+                map(&p.y, 1.0, &mut m.rail_set[0]);
+                map(&p.z, 1.0, &mut m.rail_set[1]);
+                m.rail_eqs[0].clone_from(&p.y);
+                m.rail_eqs[1].clone_from(&p.z);
+            }
             map(&w.yaw, 1.0, &mut m.disp[4]);
             m.roll.clear();
             map(&w.roll, 1.0, &mut m.roll);
             m.offset = [0.0, -lat, -vert, -lat, 0.0];
             m.element = p.element;
         }
+        self.ncontact = next_q;
     }
 
-    /// The coupling forces at the coupled DOFs (indexed like [`Self::dofs`]) of the wheel forces
+    /// The coupling forces at the contact coordinates ([`Self::ncontact`]) of the wheel forces
     /// of the last accepted state (of the last evaluation before any), distributed with the
     /// current wheel maps: the previous step's converged forces at the new wheel positions
     /// (Newton's start; a retried step starts from the same forces as its first try).
     pub fn last_forces_at_set(&self, out: &mut Vec<f64>) {
         out.clear();
-        out.resize(self.dofs.len(), 0.0);
+        out.resize(self.ncontact, 0.0);
         let forces = if self.accepted.is_empty() {
             &self.last
         } else {
@@ -303,10 +426,10 @@ impl TrainCoupling {
         }
     }
 
-    /// Contact forces and tangents at the coupled DOFs for displacements `u` and velocities `v`
-    /// (indexed like [`Self::dofs`]).
+    /// Contact forces and tangents at the contact coordinates ([`Self::ncontact`]) for their
+    /// displacements `u` and velocities `v`.
     pub fn evaluate(&mut self, law: &LawData, u: &[f64], v: &[f64], out: &mut CoupledEval) {
-        let s = self.dofs.len();
+        let s = self.ncontact;
         out.force.clear();
         out.force.resize(s, 0.0);
         out.stiffness.clear();
@@ -411,7 +534,8 @@ impl TrainCoupling {
     }
 
     /// Relative lateral position of each wheelset centre to the rail of each wheel [m] and the
-    /// vertical wheel lift (−approach) [m], from the last evaluation.
+    /// vertical wheel lift (−approach) [m], from the last evaluation; `u` at the contact
+    /// coordinates ([`Self::project_full`]).
     pub fn relative(&self, u: &[f64]) -> Vec<(f64, f64)> {
         let dot = |t: &[(usize, f64)], x: &[f64]| t.iter().map(|&(k, c)| c * x[k]).sum::<f64>();
         self.maps
@@ -421,7 +545,7 @@ impl TrainCoupling {
             .collect()
     }
 
-    /// Mean vertical displacement of the FE rail under the wheels on it, relative to the rail
+    /// Mean vertical displacement of the FE rail under the wheels wholly on it, relative to the rail
     /// reference, for the full displacement vector `u` at the last prepared time (None when no
     /// wheel is on the FE rails).
     pub fn mean_rail_deflection(&self, u: &[f64], t: f64) -> Option<f64> {
@@ -429,7 +553,8 @@ impl TrainCoupling {
         let mut k = 0;
         for (i, w) in self.wheels.iter().enumerate() {
             let p = self.track.point(w.side, self.x_of(i, t));
-            if p.element.is_some() {
+            // only wheels wholly on the FE rail (not in the blend near its ends)
+            if p.weight == 1.0 {
                 let r = |e: usize| self.rail_reference.as_ref().map_or(0.0, |r| r[e]);
                 sum += p.z.iter().map(|&(e, c)| c * (u[e] - r(e))).sum::<f64>();
                 k += 1;
@@ -481,17 +606,22 @@ mod tests {
             head_height: 0.172,
         };
         let c = TrainCoupling::new(Vec::new(), 97.0, track, None, 0);
-        assert_eq!(c.irregularity_taper(0, -28.5), 1.0);
+        let (r0, r1) = (
+            super::super::rail::END_RIGID_M,
+            super::super::rail::END_BLEND_M,
+        );
+        assert_eq!(c.irregularity_taper(0, -30.0 + r1), 1.0);
         assert_eq!(c.irregularity_taper(1, 300.0), 1.0);
-        assert_eq!(c.irregularity_taper(0, 658.5), 1.0);
+        assert_eq!(c.irregularity_taper(0, 660.0 - r1), 1.0);
         assert_eq!(c.irregularity_taper(0, -30.0), 0.0);
+        assert_eq!(c.irregularity_taper(0, -30.0 + r0), 0.0);
         assert_eq!(c.irregularity_taper(0, -600.0), 0.0);
         assert_eq!(c.irregularity_taper(1, 700.0), 0.0);
-        let mid = c.irregularity_taper(0, -30.0 + 0.5 * IRREGULARITY_RAMP_M);
+        let mid = c.irregularity_taper(0, -30.0 + 0.5 * (r0 + r1));
         assert!((mid - 0.5).abs() < 1e-12);
         let mut prev = 0.0;
         for k in 0..=100 {
-            let x = -30.0 + IRREGULARITY_RAMP_M * k as f64 / 100.0;
+            let x = -30.0 + r1 * k as f64 / 100.0;
             let f = c.irregularity_taper(0, x);
             assert!(f >= prev && f - prev < 0.03, "x {x}: {prev} -> {f}");
             prev = f;

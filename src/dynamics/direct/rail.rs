@@ -8,6 +8,19 @@
 //! with θ_x interpolated linearly and h_r the rail-head height above the rail node (lever arm of
 //! the rail roll). Outside the modelled rails (far embankment, or a rigid track) the rail is rigid:
 //! no terms.
+//!
+//! Ends of the modelled rails. The FE track is a finite piece of an endless one: its free rail
+//! ends deflect several times more under a wheel than the rail further in (a beam on an elastic
+//! foundation loaded at its free end: 4×), while the rigid rail beyond sits at the static
+//! deflection under one wheel ([`super::coupling::TrainCoupling::rigid_offset`]). A wheel rolling
+//! off the model end at 350 km/h met that step from below: measured on the default 8-car train,
+//! 207–250 kN on the leading wheelset at the exit end (static 55 kN), a 4 mm hop and 552 kN on
+//! landing; rolling onto the free start end, 55 → 15 → 85 kN. So near each end the wheel's load
+//! passes gradually from the FE rail to the rigid one: the FE terms are scaled by a weight w
+//! (1 beyond [`END_BLEND_M`] from the end, 0 within [`END_RIGID_M`], a half-cosine between) and the
+//! rigid level enters with 1 − w² (the FE rail, loaded by w Q, deflects w δ there and is seen with
+//! weight w: w² δ + (1 − w²) δ = δ, no static step). Consistent in virtual work: the contact force
+//! acts on the FE rail through the same scaled terms.
 
 use crate::fe::{beam_shape_functions, Dof, DofMap};
 use crate::model::track::RailLine;
@@ -33,6 +46,31 @@ pub struct RailPoint {
     pub z: Vec<(usize, f64)>,
     /// Element index under the point (`None` = rigid rail).
     pub element: Option<usize>,
+    /// Share w of the FE rail in the rail-head displacement (the terms are already scaled by it):
+    /// 1 on the modelled rails away from their ends, 0 on a rigid rail (module docs).
+    pub weight: f64,
+}
+
+/// Distance [m] from an end of the modelled rails within which a wheel runs on the rigid rail only
+/// (where the free end's extra compliance is largest).
+pub const END_RIGID_M: f64 = 1.0;
+
+/// Distance [m] from an end of the modelled rails beyond which a wheel runs on the FE rail only;
+/// between [`END_RIGID_M`] and this the load passes over by a half-cosine (about 3 times the
+/// rail's characteristic length on its pads: the free end's extra deflection has decayed to a few
+/// per cent there; 70 ms at 350 km/h).
+pub const END_BLEND_M: f64 = 8.0;
+
+/// The weight w of the FE rail at distance `d` [m] from its nearer end (module docs).
+pub fn end_weight(d: f64) -> f64 {
+    if d >= END_BLEND_M {
+        1.0
+    } else if d <= END_RIGID_M {
+        0.0
+    } else {
+        let s = (d - END_RIGID_M) / (END_BLEND_M - END_RIGID_M);
+        0.5 - 0.5 * (std::f64::consts::PI * s).cos()
+    }
 }
 
 /// Both rails (index 0 left, 1 right); empty for a rigid track.
@@ -81,6 +119,10 @@ impl RailTrack {
         if n < 2 || x < r.x[0] || x > r.x[n - 1] {
             return p;
         }
+        let w = end_weight((x - r.x[0]).min(r.x[n - 1] - x));
+        if w == 0.0 {
+            return p;
+        }
         let k = match r.x.binary_search_by(|v| v.total_cmp(&x)) {
             Ok(i) => i.min(n - 2),
             Err(i) => i - 1,
@@ -92,7 +134,7 @@ impl RailTrack {
         let push = |v: &mut Vec<(usize, f64)>, eq: Option<usize>, c: f64| {
             if let Some(e) = eq {
                 if c != 0.0 {
-                    v.push((e, c));
+                    v.push((e, if w == 1.0 { c } else { w * c }));
                 }
             }
         };
@@ -108,6 +150,7 @@ impl RailTrack {
         push(&mut p.z, b[1], s.hermite[2]);
         push(&mut p.z, b[3], -s.hermite[3]);
         p.element = Some(k);
+        p.weight = w;
         p
     }
 
@@ -127,36 +170,68 @@ impl RailTrack {
 mod tests {
     use super::*;
 
-    // A rail of two nodes 1 m apart: at the nodes the point reduces to the nodal DOF, in between
-    // the Hermite weights sum to one for a rigid translation.
-    #[test]
-    fn point_interpolates_nodal_values() {
-        let t = RailTrack {
+    /// A rail of nodes at −20, 0, 1 and 20 m (equations 0–4, 5–9, 10–14, 15–19).
+    fn rail() -> RailTrack {
+        let eq = |k: usize| std::array::from_fn(|c| Some(5 * k + c));
+        RailTrack {
             rails: vec![RailDofs {
-                x: vec![0.0, 1.0],
-                eqs: vec![
-                    [Some(0), Some(1), Some(2), Some(3), Some(4)],
-                    [Some(5), Some(6), Some(7), Some(8), Some(9)],
-                ],
+                x: vec![-20.0, 0.0, 1.0, 20.0],
+                eqs: (0..4).map(eq).collect(),
             }],
             head_height: 0.2,
-        };
+        }
+    }
+
+    // In the element (0, 1) m, far from the rail ends: at a node the point reduces to the nodal
+    // DOF, in between the Hermite weights sum to one for a rigid translation.
+    #[test]
+    fn point_interpolates_nodal_values() {
+        let t = rail();
         let p = t.point(0, 0.0);
-        assert!(p.z.iter().any(|&(e, c)| e == 1 && (c - 1.0).abs() < 1e-15));
+        assert_eq!(p.weight, 1.0);
+        assert!(p.z.iter().any(|&(e, c)| e == 6 && (c - 1.0).abs() < 1e-15));
         let p = t.point(0, 0.3);
         let sum: f64 =
             p.z.iter()
-                .filter(|(e, _)| [1, 6].contains(e))
+                .filter(|(e, _)| [6, 11].contains(e))
                 .map(|x| x.1)
                 .sum();
         assert!((sum - 1.0).abs() < 1e-14);
         let roll: f64 =
             p.y.iter()
-                .filter(|(e, _)| [2, 7].contains(e))
+                .filter(|(e, _)| [7, 12].contains(e))
                 .map(|x| x.1)
                 .sum();
         assert!((roll + 0.2).abs() < 1e-14);
-        assert!(t.point(0, 1.5).element.is_none());
+        assert!(t.point(0, 20.5).element.is_none());
         assert!(RailTrack::rigid().point(0, 0.5).y.is_empty());
+    }
+
+    // Near the rail ends the FE terms fade out (module docs): rigid within END_RIGID_M of an end,
+    // the terms scaled by the weight in the blend, full beyond END_BLEND_M; the weight rises
+    // monotonically and without a jump (steps of 1 cm change it by < 0.3 %).
+    #[test]
+    fn the_rail_ends_pass_the_load_to_the_rigid_rail_gradually() {
+        let t = rail();
+        let p = t.point(0, -20.0 + 0.5 * END_RIGID_M);
+        assert!(p.element.is_none() && p.z.is_empty() && p.weight == 0.0);
+        let p = t.point(0, 20.0 - END_BLEND_M - 0.1);
+        assert_eq!(p.weight, 1.0);
+        let x = 20.0 - 0.5 * (END_RIGID_M + END_BLEND_M);
+        let p = t.point(0, x);
+        assert!((p.weight - 0.5).abs() < 1e-12);
+        let sum: f64 =
+            p.z.iter()
+                .filter(|(e, _)| [11, 16].contains(e))
+                .map(|x| x.1)
+                .sum();
+        assert!((sum - 0.5).abs() < 1e-14, "{sum}");
+        let mut prev = 0.0;
+        for k in 0..=1000 {
+            let w = end_weight(0.01 * k as f64);
+            assert!(w >= prev && w - prev < 3e-3, "{k}: {prev} -> {w}");
+            prev = w;
+        }
+        assert_eq!(prev, 1.0);
     }
 }

@@ -369,7 +369,8 @@ pub(super) fn new_history(p: &Passage, options: &RunOptions) -> RunHistory {
 /// Appends the state's time and the wheels' forces, relative displacements and contact flags.
 pub(super) fn record_wheels(hist: &mut RunHistory, coupling: &TrainCoupling, st: &DynState) {
     hist.t.push(st.t);
-    let us: Vec<f64> = coupling.dofs().iter().map(|&d| st.u[d]).collect();
+    let mut us = Vec::new();
+    coupling.project_full(&st.u, &mut us);
     let rel = coupling.relative(&us);
     for (i, w) in hist.wheels.iter_mut().enumerate() {
         let f = &coupling.last[i];
@@ -389,7 +390,8 @@ pub(super) fn record_wheels(hist: &mut RunHistory, coupling: &TrainCoupling, st:
 /// The contact forces of the static state at t = 0 (train at rest), for the first record.
 pub(super) fn forces_at_rest(coupling: &mut TrainCoupling, law: &LawData, u: &[f64]) {
     coupling.prepare(0.0);
-    let us: Vec<f64> = coupling.dofs().iter().map(|&d| u[d]).collect();
+    let mut us = Vec::new();
+    coupling.project_full(u, &mut us);
     let zero = vec![0.0; us.len()];
     let mut ev = Default::default();
     let speed = coupling.speed;

@@ -94,11 +94,13 @@ pub fn static_equilibrium(
     for pass in 0..2 {
         coupling.prepare(0.0);
         let dofs = coupling.dofs().to_vec();
-        let s = dofs.len();
-        let z = dense_flexibility(&mut block, &dofs);
-        let u0s: Vec<f64> = dofs.iter().map(|&d| u0[d]).collect();
+        // Newton on the contact coordinates (coupling.rs docs; the vehicle equations first)
+        let s = coupling.ncontact();
+        let (mut z, mut u0s) = (Vec::new(), Vec::new());
+        coupling.project_flexibility(&dense_flexibility(&mut block, &dofs), &mut z);
+        coupling.project_full(&u0, &mut u0s);
         let mut extra = vec![0.0; s];
-        for (k, d) in dofs.iter().enumerate() {
+        for (k, d) in coupling.vehicle_eqs().iter().enumerate() {
             if let Some(&(_, dof)) = wheelset_eqs.iter().find(|(e, _)| e == d) {
                 if matches!(dof, Dof::Uz | Dof::Rx) {
                     extra[k] = -REGULARISATION;
@@ -128,7 +130,7 @@ pub fn static_equilibrium(
         // release the lateral DOFs too, starting from the converged point (kept when it fails)
         if res.is_ok() {
             let mut lateral = coupling.diag_extra.clone();
-            for (k, d) in dofs.iter().enumerate() {
+            for (k, d) in coupling.vehicle_eqs().iter().enumerate() {
                 if wheelset_eqs
                     .iter()
                     .any(|&(e, dof)| e == *d && dof == Dof::Uy)
@@ -156,13 +158,17 @@ pub fn static_equilibrium(
             }
         }
         coupling.diag_extra.clear();
-        // the contact force alone (without the regularisation correction) at the solution, at rest
-        let f_reg = work.eval.force.clone();
+        // the contact force alone (without the regularisation correction) at the solution, at
+        // rest; both over S
+        let mut f_reg = Vec::new();
+        coupling.expand_to_set(&work.eval.force, &mut f_reg);
         let mut g = vec![0.0; n];
         coupling.evaluate(law, &us, &zero, &mut work.eval);
         coupling.speed = speed;
+        let mut f_contact = Vec::new();
+        coupling.expand_to_set(&work.eval.force, &mut f_contact);
         for (k, &d) in dofs.iter().enumerate() {
-            g[d] = work.eval.force[k];
+            g[d] = f_contact[k];
         }
         let iterations = res.map_err(|e| {
             Error::numerical(

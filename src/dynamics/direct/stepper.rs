@@ -339,6 +339,13 @@ pub(crate) struct CoupledStep {
     /// S and Δt level that `z` was built for.
     z_dofs: Vec<usize>,
     z_of: Option<usize>,
+    /// At the contact coordinates (coupling.rs docs): flexibility P Z Pᵀ and predictor P u₀_S.
+    zc: Vec<f64>,
+    u0c: Vec<f64>,
+    /// Scratch of the projections of the previous state.
+    proj: [Vec<f64>; 3],
+    /// Converged coupling forces over S (Pᵀ f_c).
+    f_set: Vec<f64>,
 }
 
 impl CoupledStep {
@@ -391,7 +398,6 @@ impl CoupledStep {
     ) -> std::result::Result<usize, StepFailure> {
         let t1 = st.t + c.dt;
         let dofs = &self.dofs;
-        let s = dofs.len();
         if let Some(k) = self.u0s.iter().position(|x| !x.is_finite()) {
             return Err(StepFailure {
                 t: t1,
@@ -400,17 +406,27 @@ impl CoupledStep {
                 message: format!("non-finite predicted displacement at equation {}", dofs[k]),
             });
         }
+        // Newton on the contact coordinates (coupling.rs docs): the shape-function weights
+        // change every step, so P Z Pᵀ is formed every step from Z over S
+        let s = coupling.ncontact();
+        coupling.project_flexibility(&self.z, &mut self.zc);
+        coupling.project_set(&self.u0s, &mut self.u0c);
+        let [pu, pv, pa] = &mut self.proj;
+        coupling.project_full(&st.u, pu);
+        coupling.project_full(&st.v, pv);
+        coupling.project_full(&st.a, pa);
         let opa = c.one_plus_alpha;
         // Start: the linear response to the previous step's contact forces at the new wheel
         // positions, u = u₀ − (1+α) Z f_prev (the rail under an arriving wheel deflects within a
         // step or two, which an extrapolation from the rail's own motion misses by ~0.3 mm);
         // the Newmark constant-acceleration extrapolation where those forces are not finite.
         coupling.last_forces_at_set(&mut self.fs);
-        let (u0s, us, prev, vs) = (&self.u0s, &mut self.us, &mut self.prev, &mut self.vs);
+        let (u0s, us, prev, vs) = (&self.u0c, &mut self.us, &mut self.prev, &mut self.vs);
+        let [pu, pv, pa] = &self.proj;
         us.clear();
         if self.fs.iter().all(|f| f.is_finite()) {
             us.extend(u0s.iter().enumerate().map(|(i, &u0)| {
-                let zf: f64 = self.z[i * s..(i + 1) * s]
+                let zf: f64 = self.zc[i * s..(i + 1) * s]
                     .iter()
                     .zip(&self.fs)
                     .map(|(a, b)| a * b)
@@ -418,13 +434,10 @@ impl CoupledStep {
                 u0 - opa * zf
             }));
         } else {
-            us.extend(
-                dofs.iter()
-                    .map(|&d| st.u[d] + c.dt * st.v[d] + 0.5 * c.dt * c.dt * st.a[d]),
-            );
+            us.extend((0..s).map(|k| pu[k] + c.dt * pv[k] + 0.5 * c.dt * c.dt * pa[k]));
         }
         prev.clear();
-        prev.extend(dofs.iter().map(|&d| (st.u[d], st.v[d], st.a[d])));
+        prev.extend((0..s).map(|k| (pu[k], pv[k], pa[k])));
         vs.clear();
         vs.resize(s, 0.0);
         let nl_time = std::cell::Cell::new(std::time::Duration::ZERO);
@@ -439,7 +452,7 @@ impl CoupledStep {
             nl_time.set(nl_time.get() + t0.elapsed());
         };
         let res = newton_solve(
-            &self.z,
+            &self.zc,
             u0s,
             us,
             opa,
@@ -462,6 +475,7 @@ impl CoupledStep {
                 None => f.message,
             },
         })?;
+        coupling.expand_to_set(&self.work.eval.force, &mut self.f_set);
         // online mode: the converged contact branches are the next step's start
         coupling.accept();
         Ok(iterations)
@@ -470,8 +484,7 @@ impl CoupledStep {
     /// S and the correction load −(1+α) f at S of the converged coupling forces f.
     pub fn correction(&mut self, opa: f64) -> (&[usize], &[f64]) {
         self.fs.clear();
-        self.fs
-            .extend(self.work.eval.force.iter().map(|&fk| -opa * fk));
+        self.fs.extend(self.f_set.iter().map(|&fk| -opa * fk));
         (&self.dofs, &self.fs)
     }
 
@@ -492,7 +505,7 @@ impl CoupledStep {
                 message: format!("non-finite displacement at equation {i}"),
             });
         }
-        let f = &self.work.eval.force;
+        let f = &self.f_set;
         // clear the previous step's coupling forces (rail DOFs may have left S)
         st.g.iter_mut().for_each(|x| *x = 0.0);
         for (k, &d) in self.dofs.iter().enumerate() {
@@ -512,11 +525,22 @@ impl CoupledStep {
     }
 }
 
-/// Names coupled index `k` for messages: the wheel whose terms contain it, or a rail equation.
+/// Names contact coordinate `k` for messages: the wheel whose terms contain it, or the rail
+/// under a wheel.
 pub fn describe(coupling: &TrainCoupling, k: usize) -> String {
-    let Some(&eq) = coupling.dofs().get(k) else {
-        return "structure".into();
-    };
+    let nv = coupling.vehicle_eqs().len();
+    if k >= nv {
+        return match coupling.rail_wheel(k) {
+            Some(w) => format!(
+                "rail under car {}, wheel {}{}",
+                w.car,
+                w.axle,
+                if w.side == 0 { 'L' } else { 'R' }
+            ),
+            None => "structure".into(),
+        };
+    }
+    let eq = coupling.dofs()[k];
     for w in &coupling.wheels {
         if w.point.iter().flatten().any(|t| t.0 == eq) {
             return format!(
