@@ -20,6 +20,13 @@ use faer::sparse::{SparseColMat, Triplet};
 /// Regularisation stiffness of the static solve [N/m, N·m/rad].
 pub const REGULARISATION: f64 = 1e7;
 
+/// Newton iterations allowed for the lateral release. The line search crawls along the weakly
+/// held lateral direction past the table law's contact-point jumps: measured on the first 16
+/// realisations of the default ensemble cell (`bench lockstep`, 21 release solves), 2–3
+/// iterations for 15, then 17, 19, 66, 66, 103, 103 (Newton on contact coordinates, whose Armijo
+/// norm no longer counts every rail DOF of S; before, all within 30).
+pub const LATERAL_RELEASE_ITERATIONS: usize = 200;
+
 /// Result of the static solve.
 #[derive(Debug, Clone)]
 pub struct StaticState {
@@ -147,7 +154,7 @@ pub fn static_equilibrium(
                 1.0,
                 0.0,
                 tolerance,
-                30,
+                LATERAL_RELEASE_ITERATIONS,
                 &mut work,
                 &mut |u, out| coupling.evaluate(law, u, &zero, out),
             );
