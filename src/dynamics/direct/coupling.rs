@@ -303,7 +303,7 @@ impl TrainCoupling {
 
     /// Factor on the irregularities at x: 1 on the modelled rails; on a viaduct's rigid rails
     /// beyond them 0, and near the ends of the modelled rails the FE rail's share
-    /// [`super::rail::end_weight`] (no step where the irregularities begin; they come in with the
+    /// ([`super::rail::end_weight`]; no step where the irregularities begin, they come in with the
     /// compliance that carries them). Why: an irregular *rigid* rail has no compliance under the
     /// wheel. At 340 km/h on the alert-limit profile the wheels of a train started 600 m before
     /// the viaduct (an early earthquake offset, eq. 6.1) lost contact in 792 of 886 steps and
@@ -322,7 +322,7 @@ impl TrainCoupling {
         if inside < 0.0 {
             0.0
         } else {
-            super::rail::end_weight(inside)
+            super::rail::end_weight(inside, self.track.end_blend)
         }
     }
 
@@ -604,6 +604,10 @@ mod tests {
         let track = RailTrack {
             rails: vec![rail.clone(), rail],
             head_height: 0.172,
+            end_blend: [
+                super::super::rail::END_RIGID_M,
+                super::super::rail::END_BLEND_M,
+            ],
         };
         let c = TrainCoupling::new(Vec::new(), 97.0, track, None, 0);
         let (r0, r1) = (

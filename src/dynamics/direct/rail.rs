@@ -20,7 +20,9 @@
 //! (1 beyond [`END_BLEND_M`] from the end, 0 within [`END_RIGID_M`], a half-cosine between) and the
 //! rigid level enters with 1 − w² (the FE rail, loaded by w Q, deflects w δ there and is seen with
 //! weight w: w² δ + (1 − w²) δ = δ, no static step). Consistent in virtual work: the contact force
-//! acts on the FE rail through the same scaled terms.
+//! acts on the FE rail through the same scaled terms. The blend stays on the embankments: with
+//! less than [`END_BLEND_M`] of modelled embankment both distances shrink in proportion
+//! ([`RailTrack::with_end_blend`]).
 
 use crate::fe::{beam_shape_functions, Dof, DofMap};
 use crate::model::track::RailLine;
@@ -61,14 +63,15 @@ pub const END_RIGID_M: f64 = 1.0;
 /// per cent there; 70 ms at 350 km/h).
 pub const END_BLEND_M: f64 = 8.0;
 
-/// The weight w of the FE rail at distance `d` [m] from its nearer end (module docs).
-pub fn end_weight(d: f64) -> f64 {
-    if d >= END_BLEND_M {
+/// The weight w of the FE rail at distance `d` [m] from its nearer end (module docs), for the
+/// blend distances `[rigid, full]` of [`RailTrack::end_blend`].
+pub fn end_weight(d: f64, [rigid, full]: [f64; 2]) -> f64 {
+    if d >= full {
         1.0
-    } else if d <= END_RIGID_M {
+    } else if d <= rigid {
         0.0
     } else {
-        let s = (d - END_RIGID_M) / (END_BLEND_M - END_RIGID_M);
+        let s = (d - rigid) / (full - rigid);
         0.5 - 0.5 * (std::f64::consts::PI * s).cos()
     }
 }
@@ -80,6 +83,9 @@ pub struct RailTrack {
     pub rails: Vec<RailDofs>,
     /// Rail-head height above the rail nodes [m].
     pub head_height: f64,
+    /// Distances [m] from a rail end within which the wheel runs on the rigid rail only, and
+    /// beyond which on the FE rail only (module docs); [0, 0] = no blend.
+    pub end_blend: [f64; 2],
 }
 
 impl RailTrack {
@@ -101,7 +107,20 @@ impl RailTrack {
                     .collect(),
             })
             .collect();
-        RailTrack { rails, head_height }
+        RailTrack {
+            rails,
+            head_height,
+            end_blend: [END_RIGID_M, END_BLEND_M],
+        }
+    }
+
+    /// Confines the end blend to `embankment_m` of modelled track beyond each abutment (so that
+    /// wheels on the viaduct always load the FE rail): both distances scale by
+    /// min(1, embankment / [`END_BLEND_M`]).
+    pub fn with_end_blend(mut self, embankment_m: f64) -> Self {
+        let k = (embankment_m / END_BLEND_M).clamp(0.0, 1.0);
+        self.end_blend = [k * END_RIGID_M, k * END_BLEND_M];
+        self
     }
 
     /// Number of nodes of each rail (0 for a rigid track).
@@ -119,7 +138,7 @@ impl RailTrack {
         if n < 2 || x < r.x[0] || x > r.x[n - 1] {
             return p;
         }
-        let w = end_weight((x - r.x[0]).min(r.x[n - 1] - x));
+        let w = end_weight((x - r.x[0]).min(r.x[n - 1] - x), self.end_blend);
         if w == 0.0 {
             return p;
         }
@@ -179,6 +198,7 @@ mod tests {
                 eqs: (0..4).map(eq).collect(),
             }],
             head_height: 0.2,
+            end_blend: [END_RIGID_M, END_BLEND_M],
         }
     }
 
@@ -228,10 +248,17 @@ mod tests {
         assert!((sum - 0.5).abs() < 1e-14, "{sum}");
         let mut prev = 0.0;
         for k in 0..=1000 {
-            let w = end_weight(0.01 * k as f64);
+            let w = end_weight(0.01 * k as f64, t.end_blend);
             assert!(w >= prev && w - prev < 3e-3, "{k}: {prev} -> {w}");
             prev = w;
         }
         assert_eq!(prev, 1.0);
+        // 4 m of embankment: the blend shrinks to [0.5, 4] m; none without embankment
+        let short = rail().with_end_blend(4.0);
+        assert_eq!(short.end_blend, [0.5 * END_RIGID_M, 4.0]);
+        assert_eq!(short.point(0, 16.0).weight, 1.0);
+        assert!(short.point(0, 18.0).weight < 1.0);
+        let none = rail().with_end_blend(0.0);
+        assert_eq!(none.point(0, 19.99).weight, 1.0);
     }
 }

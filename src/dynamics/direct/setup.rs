@@ -296,7 +296,8 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
         }
     }
     let track = match &rails {
-        Some(r) => RailTrack::from_lines(r, &dofs, sol.rail_head_height_m),
+        Some(r) => RailTrack::from_lines(r, &dofs, sol.rail_head_height_m)
+            .with_end_blend(s.structure.viaduct.embankment_length),
         None => RailTrack::rigid(),
     };
     let deck_points = if deck_nodes.is_empty() {
