@@ -204,3 +204,29 @@ fn wheels_run_onto_and_off_the_modelled_track_without_impacts() {
         }
     }
 }
+
+// The first steps from the static state at full speed on the irregular track: the wheelsets start
+// with the velocities that make their contact points follow the profile (coupling.rs,
+// `rolling_velocities`). Reference: the static wheel load. Measured here (3 spans, one car,
+// 350 km/h, first 0.05 s): worst Q/Q0 1.569 (first step) when starting at rest, 0.731 with the
+// rolling start. Tolerance: Q/Q0 within 0.6–1.35.
+#[test]
+fn a_train_starts_rolling_without_a_contact_force_jump() {
+    let r = simulate_full(&short(0.05), &opts(350.0), false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let h = &r.history;
+    let mut worst: (f64, String, f64) = (1.0, String::new(), 0.0);
+    for w in &h.wheels {
+        for (i, q) in w.q_n.iter().enumerate() {
+            let ratio = q / w.static_load_n;
+            if (ratio - 1.0).abs() > (worst.0 - 1.0).abs() {
+                worst = (ratio, w.name(), h.t[i]);
+            }
+        }
+    }
+    eprintln!(
+        "start: worst Q/Q0 {:.3} ({} at t = {} s)",
+        worst.0, worst.1, worst.2
+    );
+    assert!((0.6..1.35).contains(&worst.0), "{worst:?}");
+}

@@ -524,6 +524,69 @@ impl TrainCoupling {
         }
     }
 
+    /// Velocities of the vehicle equations with which the wheels roll along the rails' profile
+    /// at time `t` (the coupling prepared at `t`): a train placed at rest in static equilibrium
+    /// on the irregular track and then moved at full speed would have its contact points follow
+    /// the profile with a step in velocity, V ∂z_irr/∂x, which in the first step compresses the
+    /// contact by that rate × Δt (measured: Q 55 → 96.7 kN and 11 kN at t = Δt on the default
+    /// 8-car train, decayed in 0.02 s). Returns (equation, velocity) pairs: the minimum-norm
+    /// velocities of the vehicle equations for which each wheel's contact point moves laterally
+    /// and vertically at V times the slope of its rail's deviation, in the least-squares sense
+    /// (a rigid wheelset cannot follow a gauge change). Empty at rest or without irregularities.
+    pub fn rolling_velocities(&self, t: f64) -> Vec<(usize, f64)> {
+        if self.speed == 0.0 || self.irr.is_none() {
+            return Vec::new();
+        }
+        // rows: (terms of a contact point's uy or uz over the vehicle equations, target velocity)
+        let h = 0.01; // m, central difference of the deviation (sampled at 0.25 m or finer)
+        let mut rows: Vec<(&[(usize, f64)], f64)> = Vec::new();
+        for (i, w) in self.wheels.iter().enumerate() {
+            let x = self.x_of(i, t);
+            let (lp, vp) = self.deviation(w.side, x + h);
+            let (lm, vm) = self.deviation(w.side, x - h);
+            let rate = |a: f64, b: f64| self.speed * (a - b) / (2.0 * h);
+            rows.push((&w.point[1], rate(lp, lm)));
+            rows.push((&w.point[2], rate(vp, vm)));
+        }
+        let mut eqs: Vec<usize> = rows.iter().flat_map(|r| r.0.iter().map(|t| t.0)).collect();
+        eqs.sort_unstable();
+        eqs.dedup();
+        let col = |e: usize| eqs.binary_search(&e).expect("equation of a row");
+        // minimum norm: x = Aᵀ y with (A Aᵀ + ε I) y = b (ε: the rows may be dependent)
+        let m = rows.len();
+        let mut aat = vec![0.0; m * m];
+        let dense: Vec<Vec<f64>> = rows
+            .iter()
+            .map(|r| {
+                let mut d = vec![0.0; eqs.len()];
+                for &(e, c) in r.0 {
+                    d[col(e)] += c;
+                }
+                d
+            })
+            .collect();
+        for a in 0..m {
+            for b in 0..m {
+                aat[a * m + b] = dense[a].iter().zip(&dense[b]).map(|(p, q)| p * q).sum();
+            }
+        }
+        let trace: f64 = (0..m).map(|a| aat[a * m + a]).sum();
+        let eps = 1e-10 * trace / m.max(1) as f64;
+        for a in 0..m {
+            aat[a * m + a] += eps;
+        }
+        let mut y: Vec<f64> = rows.iter().map(|r| r.1).collect();
+        let mut lu = crate::dynamics::hht::FastLu::default();
+        if lu.factor(&aat, m).is_err() {
+            return Vec::new();
+        }
+        lu.solve(&mut y);
+        eqs.iter()
+            .enumerate()
+            .map(|(k, &e)| (e, (0..m).map(|a| dense[a][k] * y[a]).sum::<f64>()))
+            .collect()
+    }
+
     /// Online mode: takes the last evaluation's contact points as the warm starts of the next
     /// evaluations (call after a converged step or static state); no effect in table mode.
     pub fn accept(&mut self) {

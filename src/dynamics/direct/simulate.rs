@@ -311,10 +311,16 @@ pub(super) fn start_state(
     let mut f0 = p.gravity.clone();
     external_load(&p.gravity, p.earthquake.as_ref(), 0.0, &mut f0);
     let n = p.sys.n();
+    // the vehicles roll from the first step: their contact points follow the profile
+    let mut v = vec![0.0; n];
+    coupling.prepare(0.0);
+    for (e, ve) in coupling.rolling_velocities(0.0) {
+        v[e] = ve;
+    }
     let state = DynState {
         t: 0.0,
         u: std::mem::take(&mut st.u),
-        v: vec![0.0; n],
+        v,
         a: vec![0.0; n],
         f_ext: f0,
         g: std::mem::take(&mut st.g),

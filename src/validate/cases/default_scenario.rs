@@ -14,8 +14,13 @@
 //!   tolerance 0 (flange impacts under earthquake only).
 //! * `flange_contacts_eq`: output steps with a flange contact under earthquake; passes when ≥ 1
 //!   (Figs. 6.40–6.41: flange impacts during the earthquake).
-//! * `max_Q_no_eq_N`: wheel Q max without earthquake next to the thesis' 110 kN at 350 km/h
+//! * `max_Q_no_eq_N`: wheel Q max without earthquake while the car is on the bridge (as the
+//!   thesis' figures; [`super::convergence::peaks`]) next to the thesis' 110 kN at 350 km/h
 //!   (§6.7.3.1), tolerance 30 % (different irregularity realisation and vehicle calibration).
+//!   Measured 75.8 kN (−31 %, fails). The whole run's maximum, 86.3 kN, which this check used
+//!   before, comes from the first step from rest at full speed on the irregular embankment
+//!   (t = 0.004 s), not from the bridge. With the Table 6.5 amplitude
+//!   (`--irregularity-amplitude thesis-table-6.5`) it is 81.0 kN, and with the 8-car train 77.8 kN.
 //!
 //! `cars` sets the train length (the thesis uses 8 cars; fewer keep the case short).
 
@@ -117,7 +122,7 @@ pub fn default_scenario_of(scenario: &Scenario, cars: usize) -> Result<Vec<Valid
     out.push(ValidationRecord::relative(
         CASE,
         "max_Q_no_eq_N",
-        no_eq.summary.max_Q_N,
+        super::convergence::peaks(&no_eq)[0],
         110e3,
         0.30,
         "N",
