@@ -1,4 +1,6 @@
 //! Newton iterations on the coupled DOFs in flexibility form (eqs. 4.81–4.90 condensed onto S).
+//! The callers pass the contact coordinates of S (coupling.rs docs): then `u_S`, `Z` below are
+//! P u_S and P Z Pᵀ, the same iterates in 40 instead of 88 unknowns per car.
 //!
 //! With the linear predictor `u₀` (one structure solve) and the flexibility `Z = Eᵀ A⁻¹ E` of the
 //! coupled DOFs, the coupled displacements satisfy `u_S = u₀_S − w Z f(u_S)` (w = 1 + α in the

@@ -9,7 +9,9 @@
 //!    only; u₀ is needed just at S (back solve on the ancestors of S in the elimination tree);
 //! 2. builds `Z_SS = Eᵀ A⁻¹ E`: the vehicle block is computed once (vehicle and structure are
 //!    uncoupled in A), the rail block comes from the [`FlexCache`] of rail columns;
-//! 3. Newton on u_S in flexibility form ([`super::newton`]), contact forces from the coupling;
+//! 3. Newton in flexibility form ([`super::newton`]) on the contact coordinates c = P u_S (the
+//!    vehicle equations and each wheel's rail-head point; P Z Pᵀ, coupling.rs docs), the contact
+//!    forces on S as Pᵀ f_c;
 //! 4. applies the converged coupling forces, `u = A⁻¹ (rhs − (1+α) E f)`, and updates velocities
 //!    and accelerations (4.79–4.80). `E f` has only |S| nonzeros: its forward solve runs along
 //!    their elimination-tree paths and is added to the predictor's, then one full back solve.
