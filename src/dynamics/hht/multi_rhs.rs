@@ -5,7 +5,7 @@
 //!
 //! Cost (default viaduct, 36 336 equations, 513 563 entries of L; forward + back per column on
 //! this 2-core machine): single column 1.15 ms; wide K = 8 / 16 / 32: 0.78 / 0.58 / 0.57 ms with
-//! the baseline SSE2 code (bound by the 2-wide arithmetic), 0.52 / 0.33 / 0.32 ms compiled for
+//! the baseline SSE2 code (bound by the 2-wide arithmetic), 0.42 / 0.35 / 0.31 ms compiled for
 //! AVX2 (selected at run time; separate multiplies and subtractions, so bit-identical).
 //!
 //! Batch layout: node-major, `y[k·K + j]` = column j at factor position k. The arithmetic of each
@@ -17,6 +17,15 @@ use super::sparse_rhs::{closure_of, SimplicialFactor};
 
 /// Columns per fixed-width group of the wide solves (a batch is padded to a multiple).
 pub(crate) const LANES: usize = 4;
+
+/// Direction of a triangular sweep of the wide solves.
+#[derive(Clone, Copy)]
+enum Sweep {
+    /// `L⁻¹`.
+    Forward,
+    /// `L⁻ᵀ`.
+    Back,
+}
 
 /// Work arrays of the sparse solves on one column (one per realisation, so that the realisations
 /// of a batch can run in parallel on the shared factor).
@@ -55,84 +64,68 @@ impl SimplicialFactor {
     /// Forward half of `A x = b` for K full right-hand sides: `y ← L⁻¹ P b` with `b` in original
     /// ordering and `y` in factor ordering, both n × K node-major; K a multiple of [`LANES`]
     /// (padded with zero columns). Each row is handled as K/W fixed-width groups (W = 8 when K
-    /// allows, else 4) whose inner loops the compiler unrolls and vectorises; the pivot row is
-    /// held in a small buffer, so an entry of L costs one index, one value and K multiply-adds.
+    /// allows, else 4) whose inner loops the compiler unrolls and vectorises, so an entry of L
+    /// costs one index, one value and K multiply-adds.
     pub fn predict_wide(&self, b: &[f64], y: &mut [f64], kk: usize) {
-        debug_assert_eq!(kk % LANES, 0);
         for (k, &e) in self.perm_fwd.iter().enumerate() {
             y[k * kk..(k + 1) * kk].copy_from_slice(&b[e * kk..(e + 1) * kk]);
         }
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above)
-            return unsafe { self.forward_avx2(y, kk) };
-        }
-        self.forward_any(y, kk);
-    }
-
-    #[inline(always)]
-    fn forward_any(&self, y: &mut [f64], kk: usize) {
-        if kk % 8 == 0 {
-            self.forward_groups::<8>(y.as_chunks_mut::<8>().0, kk / 8);
-        } else {
-            self.forward_groups::<4>(y.as_chunks_mut::<4>().0, kk / 4);
-        }
-    }
-
-    /// [`Self::forward_any`] compiled for AVX2: 4-wide f64 registers for the same separate
-    /// multiplies and subtractions (no fused multiply-add), so bit-identical to the SSE2 path.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn forward_avx2(&self, y: &mut [f64], kk: usize) {
-        self.forward_any(y, kk);
+        self.sweep_wide(y, kk, Sweep::Forward);
     }
 
     /// Back half for K columns, `y ← L⁻ᵀ y` (factor ordering, n × K node-major), K a multiple of
     /// [`LANES`]: per column the operations of the single-column back solve of `finish`, in the
     /// same order (the groups as in [`Self::predict_wide`]).
     pub fn back_wide(&self, y: &mut [f64], kk: usize) {
+        self.sweep_wide(y, kk, Sweep::Back);
+    }
+
+    /// One triangular sweep of the batch, on the AVX2 path where the CPU has it.
+    fn sweep_wide(&self, y: &mut [f64], kk: usize, sweep: Sweep) {
         debug_assert_eq!(kk % LANES, 0);
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above)
-            return unsafe { self.back_avx2(y, kk) };
+            return unsafe { self.sweep_avx2(y, kk, sweep) };
         }
-        self.back_any(y, kk);
+        self.sweep_groups(y, kk, sweep);
     }
 
-    #[inline(always)]
-    fn back_any(&self, y: &mut [f64], kk: usize) {
-        if kk % 8 == 0 {
-            self.back_groups::<8>(y.as_chunks_mut::<8>().0, kk / 8);
-        } else {
-            self.back_groups::<4>(y.as_chunks_mut::<4>().0, kk / 4);
-        }
-    }
-
-    /// [`Self::back_any`] compiled for AVX2 (as [`Self::forward_avx2`]).
+    /// [`Self::sweep_groups`] compiled for AVX2: 4-wide f64 registers for the same separate
+    /// multiplies and subtractions (no fused multiply-add), so bit-identical to the SSE2 path.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn back_avx2(&self, y: &mut [f64], kk: usize) {
-        self.back_any(y, kk);
+    unsafe fn sweep_avx2(&self, y: &mut [f64], kk: usize, sweep: Sweep) {
+        self.sweep_groups(y, kk, sweep);
     }
 
-    /// `L⁻¹` on rows of `g` groups of W columns.
+    /// The sweep on rows of K/W groups of W columns.
+    #[inline(always)]
+    fn sweep_groups(&self, y: &mut [f64], kk: usize, sweep: Sweep) {
+        match (kk % 8 == 0, sweep) {
+            (true, Sweep::Forward) => self.forward_groups::<8>(y.as_chunks_mut().0, kk / 8),
+            (true, Sweep::Back) => self.back_groups::<8>(y.as_chunks_mut().0, kk / 8),
+            (false, Sweep::Forward) => self.forward_groups::<4>(y.as_chunks_mut().0, kk / 4),
+            (false, Sweep::Back) => self.back_groups::<4>(y.as_chunks_mut().0, kk / 4),
+        }
+    }
+
+    /// `L⁻¹` on rows of `g` groups of W columns (row k, then the rows below it).
     #[inline(always)]
     fn forward_groups<const W: usize>(&self, y: &mut [[f64; W]], g: usize) {
-        let mut xk = vec![[0.0; W]; g];
         for k in 0..self.n {
             let (a, c) = (self.col_ptr[k], self.col_ptr[k + 1]);
             let d = self.val[a];
-            let row = &mut y[k * g..(k + 1) * g];
-            for (x, r) in xk.iter_mut().zip(row.iter_mut()) {
+            let (head, tail) = y.split_at_mut((k + 1) * g);
+            let xk = &mut head[k * g..];
+            for r in xk.iter_mut() {
                 for q in 0..W {
                     r[q] /= d;
                 }
-                *x = *r;
             }
             for (&i, &l) in self.row_idx[a + 1..c].iter().zip(&self.val[a + 1..c]) {
-                let target = &mut y[i as usize * g..(i as usize + 1) * g];
-                for (t, x) in target.iter_mut().zip(&xk) {
+                let o = (i as usize - k - 1) * g;
+                for (t, x) in tail[o..o + g].iter_mut().zip(xk.iter()) {
                     for q in 0..W {
                         t[q] -= l * x[q];
                     }
@@ -144,22 +137,22 @@ impl SimplicialFactor {
     /// `L⁻ᵀ` on rows of `g` groups of W columns (dot-product form, entries in column order).
     #[inline(always)]
     fn back_groups<const W: usize>(&self, y: &mut [[f64; W]], g: usize) {
-        let mut sk = vec![[0.0; W]; g];
         for k in (0..self.n).rev() {
             let (a, c) = (self.col_ptr[k], self.col_ptr[k + 1]);
-            sk.copy_from_slice(&y[k * g..(k + 1) * g]);
+            let (head, tail) = y.split_at_mut((k + 1) * g);
+            let sk = &mut head[k * g..];
             for (&i, &l) in self.row_idx[a + 1..c].iter().zip(&self.val[a + 1..c]) {
-                let source = &y[i as usize * g..(i as usize + 1) * g];
-                for (s, x) in sk.iter_mut().zip(source) {
+                let o = (i as usize - k - 1) * g;
+                for (s, x) in sk.iter_mut().zip(&tail[o..o + g]) {
                     for q in 0..W {
                         s[q] -= l * x[q];
                     }
                 }
             }
             let d = self.val[a];
-            for (r, s) in y[k * g..(k + 1) * g].iter_mut().zip(&sk) {
+            for r in sk.iter_mut() {
                 for q in 0..W {
-                    r[q] = s[q] / d;
+                    r[q] /= d;
                 }
             }
         }
@@ -264,8 +257,8 @@ mod tests {
             for (k, &e) in f.perm_fwd.iter().enumerate() {
                 y_any[k * kk..(k + 1) * kk].copy_from_slice(&b[e * kk..(e + 1) * kk]);
             }
-            f.forward_any(&mut y_any, kk);
-            f.back_any(&mut y_any, kk);
+            f.sweep_groups(&mut y_any, kk, super::Sweep::Forward);
+            f.sweep_groups(&mut y_any, kk, super::Sweep::Back);
             assert!(y
                 .iter()
                 .zip(&y_any)
