@@ -5,7 +5,7 @@
 //!
 //! Cost (default viaduct, 36 336 equations, 513 563 entries of L; forward + back per column on
 //! this 2-core machine): single column 1.15 ms; wide K = 8 / 16 / 32: 0.78 / 0.58 / 0.57 ms with
-//! the baseline SSE2 code (bound by the 2-wide arithmetic), 0.42 / 0.35 / 0.31 ms compiled for
+//! the baseline SSE2 code (bound by the 2-wide arithmetic), 0.42–0.46 / 0.35–0.36 / 0.31–0.33 ms compiled for
 //! AVX2 (selected at run time; separate multiplies and subtractions, so bit-identical).
 //!
 //! Batch layout: node-major, `y[k·K + j]` = column j at factor position k. The arithmetic of each
@@ -103,10 +103,12 @@ impl SimplicialFactor {
     #[inline(always)]
     fn sweep_groups(&self, y: &mut [f64], kk: usize, sweep: Sweep) {
         match (kk % 8 == 0, sweep) {
-            (true, Sweep::Forward) => self.forward_groups::<8>(y.as_chunks_mut().0, kk / 8),
-            (true, Sweep::Back) => self.back_groups::<8>(y.as_chunks_mut().0, kk / 8),
-            (false, Sweep::Forward) => self.forward_groups::<4>(y.as_chunks_mut().0, kk / 4),
-            (false, Sweep::Back) => self.back_groups::<4>(y.as_chunks_mut().0, kk / 4),
+            (true, Sweep::Forward) => self.forward_groups::<8>(bytemuck::cast_slice_mut(y), kk / 8),
+            (true, Sweep::Back) => self.back_groups::<8>(bytemuck::cast_slice_mut(y), kk / 8),
+            (false, Sweep::Forward) => {
+                self.forward_groups::<4>(bytemuck::cast_slice_mut(y), kk / 4)
+            }
+            (false, Sweep::Back) => self.back_groups::<4>(bytemuck::cast_slice_mut(y), kk / 4),
         }
     }
 
@@ -118,11 +120,7 @@ impl SimplicialFactor {
             let d = self.val[a];
             let (head, tail) = y.split_at_mut((k + 1) * g);
             let xk = &mut head[k * g..];
-            for r in xk.iter_mut() {
-                for q in 0..W {
-                    r[q] /= d;
-                }
-            }
+            xk.iter_mut().flatten().for_each(|x| *x /= d);
             for (&i, &l) in self.row_idx[a + 1..c].iter().zip(&self.val[a + 1..c]) {
                 let o = (i as usize - k - 1) * g;
                 for (t, x) in tail[o..o + g].iter_mut().zip(xk.iter()) {
@@ -150,11 +148,7 @@ impl SimplicialFactor {
                 }
             }
             let d = self.val[a];
-            for r in sk.iter_mut() {
-                for q in 0..W {
-                    r[q] /= d;
-                }
-            }
+            sk.iter_mut().flatten().for_each(|x| *x /= d);
         }
     }
 
