@@ -5,8 +5,9 @@
 //!
 //! Cost (default viaduct, 36 336 equations, 513 563 entries of L; forward + back per column on
 //! this 2-core machine): single column 1.15 ms; wide K = 8 / 16 / 32: 0.78 / 0.58 / 0.57 ms with
-//! the baseline SSE2 code (bound by the 2-wide arithmetic), 0.42–0.46 / 0.35–0.36 / 0.31–0.33 ms compiled for
-//! AVX2 (selected at run time; separate multiplies and subtractions, so bit-identical).
+//! the baseline SSE2 code (bound by the 2-wide arithmetic); 0.42–0.46 / 0.35–0.36 / 0.31–0.33 ms
+//! (two runs) compiled for AVX2 (selected at run time; separate multiplies and subtractions, so
+//! bit-identical).
 //!
 //! Batch layout: node-major, `y[k·K + j]` = column j at factor position k. The arithmetic of each
 //! column, in the same order, is that of the single-column solves of [`SimplicialFactor`]
