@@ -60,9 +60,8 @@ struct WheelMap {
     element: Option<usize>,
     /// Contact index of q_y (q_z follows) when the wheel is on the FE rails.
     q: Option<usize>,
-    /// Terms of q_y and q_z over S (coupled index, coefficient) and over the equations.
+    /// Terms of q_y and q_z over S (coupled index, coefficient).
     rail_set: [Vec<(usize, f64)>; 2],
-    rail_eqs: [Vec<(usize, f64)>; 2],
 }
 
 /// The coupling of all wheels.
@@ -197,33 +196,32 @@ impl TrainCoupling {
             .map(|i| &self.wheels[i])
     }
 
+    /// Contact coordinates `out` of a vector given by its value `at(k)` at each coupled index k.
+    fn project_with(&self, at: impl Fn(usize) -> f64, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend((0..self.vehicle_eqs.len()).map(&at));
+        out.resize(self.ncontact, 0.0);
+        for (q, terms) in self.rail_rows() {
+            out[q] = terms.iter().map(|&(k, c)| c * at(k)).sum();
+        }
+    }
+
+    /// The rail rows of P: (contact index, its terms over S) of each wheel's q_y and q_z.
+    fn rail_rows(&self) -> impl Iterator<Item = (usize, &[(usize, f64)])> + Clone {
+        self.maps.iter().flat_map(|m| {
+            m.q.into_iter()
+                .flat_map(move |q| [(q, &m.rail_set[0][..]), (q + 1, &m.rail_set[1][..])])
+        })
+    }
+
     /// Contact coordinates `out` of a vector `x` over S (indexed like [`Self::dofs`]).
     pub fn project_set(&self, x: &[f64], out: &mut Vec<f64>) {
-        let nv = self.vehicle_eqs.len();
-        out.clear();
-        out.extend_from_slice(&x[..nv]);
-        out.resize(self.ncontact, 0.0);
-        for m in &self.maps {
-            if let Some(q) = m.q {
-                for (a, terms) in m.rail_set.iter().enumerate() {
-                    out[q + a] = terms.iter().map(|&(k, c)| c * x[k]).sum();
-                }
-            }
-        }
+        self.project_with(|k| x[k], out);
     }
 
     /// Contact coordinates `out` of a full vector `x` (n equations).
     pub fn project_full(&self, x: &[f64], out: &mut Vec<f64>) {
-        out.clear();
-        out.extend(self.vehicle_eqs.iter().map(|&e| x[e]));
-        out.resize(self.ncontact, 0.0);
-        for m in &self.maps {
-            if let Some(q) = m.q {
-                for (a, terms) in m.rail_eqs.iter().enumerate() {
-                    out[q + a] = terms.iter().map(|&(e, c)| c * x[e]).sum();
-                }
-            }
-        }
+        self.project_with(|k| x[self.dofs[k]], out);
     }
 
     /// Forces over S (`out`, indexed like [`Self::dofs`]) of forces `f` at the contact
@@ -233,44 +231,35 @@ impl TrainCoupling {
         out.clear();
         out.extend_from_slice(&f[..nv]);
         out.resize(self.dofs.len(), 0.0);
-        for m in &self.maps {
-            if let Some(q) = m.q {
-                for (a, terms) in m.rail_set.iter().enumerate() {
-                    for &(k, c) in terms {
-                        out[k] += c * f[q + a];
-                    }
-                }
+        for (q, terms) in self.rail_rows() {
+            for &(k, c) in terms {
+                out[k] += c * f[q];
             }
         }
     }
 
     /// The flexibility at the contact coordinates, `out = P Z Pᵀ`, of the flexibility `z` over S
-    /// (row-major, |S| × |S|); row-major ncontact × ncontact.
+    /// (row-major, |S| × |S|); row-major ncontact × ncontact. P's vehicle rows are unit rows.
     pub fn project_flexibility(&self, z: &[f64], out: &mut Vec<f64>) {
-        let (s, nc) = (self.dofs.len(), self.ncontact);
-        // rows of P: (coupled index, coefficient) terms of each contact coordinate
-        let mut rows: Vec<Vec<(usize, f64)>> = (0..self.vehicle_eqs.len())
-            .map(|k| vec![(k, 1.0)])
-            .collect();
-        rows.resize(nc, Vec::new());
-        for m in &self.maps {
-            if let Some(q) = m.q {
-                rows[q].clone_from(&m.rail_set[0]);
-                rows[q + 1].clone_from(&m.rail_set[1]);
-            }
-        }
+        let (s, nv, nc) = (self.dofs.len(), self.vehicle_eqs.len(), self.ncontact);
         out.clear();
         out.resize(nc * nc, 0.0);
-        for (a, ra) in rows.iter().enumerate() {
-            for (b, rb) in rows.iter().enumerate() {
+        for a in 0..nv {
+            out[a * nc..a * nc + nv].copy_from_slice(&z[a * s..a * s + nv]);
+        }
+        for (qa, ta) in self.rail_rows() {
+            for b in 0..nv {
+                out[qa * nc + b] = ta.iter().map(|&(i, ci)| ci * z[i * s + b]).sum();
+                out[b * nc + qa] = ta.iter().map(|&(j, cj)| z[b * s + j] * cj).sum();
+            }
+            for (qb, tb) in self.rail_rows() {
                 let mut sum = 0.0;
-                for &(i, ci) in ra {
-                    let zi = &z[i * s..(i + 1) * s];
-                    for &(j, cj) in rb {
-                        sum += ci * zi[j] * cj;
+                for &(i, ci) in ta {
+                    for &(j, cj) in tb {
+                        sum += ci * z[i * s + j] * cj;
                     }
                 }
-                out[a * nc + b] = sum;
+                out[qa * nc + qb] = sum;
             }
         }
     }
@@ -367,12 +356,7 @@ impl TrainCoupling {
                 }
             };
             let m = &mut self.maps[i];
-            for v in m
-                .disp
-                .iter_mut()
-                .chain(&mut m.rail_set)
-                .chain(&mut m.rail_eqs)
-            {
+            for v in m.disp.iter_mut().chain(&mut m.rail_set) {
                 v.clear();
             }
             // the rail enters through its contact coordinates q_y, q_z (module docs)
@@ -390,8 +374,6 @@ impl TrainCoupling {
                 m.disp[3].push((q, -1.0));
                 map(&p.y, 1.0, &mut m.rail_set[0]);
                 map(&p.z, 1.0, &mut m.rail_set[1]);
-                m.rail_eqs[0].clone_from(&p.y);
-                m.rail_eqs[1].clone_from(&p.z);
             }
             map(&w.yaw, 1.0, &mut m.disp[4]);
             m.roll.clear();
@@ -525,9 +507,9 @@ impl TrainCoupling {
     }
 
     /// Velocities of the vehicle equations with which the wheels roll along the rails' profile
-    /// at time `t` (the coupling prepared at `t`): a train placed at rest in static equilibrium
-    /// on the irregular track and then moved at full speed would have its contact points follow
-    /// the profile with a step in velocity, V ∂z_irr/∂x, which in the first step compresses the
+    /// at time `t` (from the wheel abscissae and the irregularities; no `prepare` needed): a train
+    /// placed at rest in static equilibrium on the irregular track and then moved at full speed
+    /// would have its contact points follow the profile with a step in velocity, V ∂z_irr/∂x, which in the first step compresses the
     /// contact by that rate × Δt (measured: Q 55 → 96.7 kN and 11 kN at t = Δt on the default
     /// 8-car train, decayed in 0.02 s). Returns (equation, velocity) pairs: the minimum-norm
     /// velocities of the vehicle equations for which each wheel's contact point moves laterally

@@ -313,7 +313,6 @@ pub(super) fn start_state(
     let n = p.sys.n();
     // the vehicles roll from the first step: their contact points follow the profile
     let mut v = vec![0.0; n];
-    coupling.prepare(0.0);
     for (e, ve) in coupling.rolling_velocities(0.0) {
         v[e] = ve;
     }
