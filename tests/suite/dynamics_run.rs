@@ -174,7 +174,8 @@ fn flexibility_pool_is_reused_between_runs() {
 // A train longer than the modelled track: two cars over one span (the modelled rails end 30 m
 // beyond each abutment). The second car starts on the rigid rail before the model and rolls onto
 // it, the first rolls off its far end. Reference: the static wheel load; without irregularities
-// the only dynamic loads are the two deck joints (measured Q/Q0 0.72–1.17 there). Before the end
+// the dynamic loads are the start and the deck (measured Q/Q0 0.85–1.14, both in the first 8 ms;
+// 0.97–1.03 after 20 ms). Before the end
 // blend (rail.rs) the free rail ends gave Q/Q0 = 0.27 on entry and a 4× impact, a 4 mm hop and
 // loss of contact on exit (8-car default train, 350 km/h). Tolerance: contact kept, Q/Q0 within
 // ±40 % everywhere.
@@ -203,6 +204,37 @@ fn wheels_run_onto_and_off_the_modelled_track_without_impacts() {
             );
         }
     }
+}
+
+// The track is laid level on the deck after the deck has deflected under its own weight (the
+// dead-load state is the rail reference, coupling.rs `rail_reference`), so on a smooth track
+// the wheel loads on the bridge stay close to the static load: the only dynamic loads are the
+// deck deflection under the car and the span ends' rotations at the joints (≈ 1e-4 rad).
+// Reference: the static wheel load. Measured (3 spans, one car, 350 km/h, no irregularities):
+// Q/Q0 0.977–1.026 on the bridge. Before the reference was subtracted with the right sign the
+// wheels ran over twice the dead-load sag (crests of 4.5e-3 rad at each joint): Q/Q0 0.57–1.18.
+// Tolerance: ±5 %.
+#[test]
+fn a_smooth_track_is_level_over_the_deck_joints() {
+    let mut s = Scenario::builtin();
+    s.structure.viaduct.spans = 3;
+    s.train.cars = 1;
+    s.excitation.irregularity.enabled = false;
+    s.excitation.seismic.enabled = false;
+    let r = simulate_full(&s, &opts(350.0), false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let h = &r.history;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for w in &h.wheels {
+        for (i, q) in w.q_n.iter().enumerate() {
+            if h.t[i] >= h.bridge_entry_s && h.t[i] <= h.bridge_exit_s {
+                lo = lo.min(q / w.static_load_n);
+                hi = hi.max(q / w.static_load_n);
+            }
+        }
+    }
+    eprintln!("smooth track on the bridge: Q/Q0 {lo:.3}–{hi:.3}");
+    assert!(lo > 0.95 && hi < 1.05, "Q/Q0 {lo}–{hi}");
 }
 
 // The first steps from the static state at full speed on the irregular track: the wheelsets start

@@ -345,9 +345,11 @@ impl TrainCoupling {
                 // the rigid rail's share of the level near and beyond the model ends (rail.rs)
                 vert += (1.0 - p.weight * p.weight) * self.rigid_offset;
             }
+            // `lat`, `vert` are rail-head positions (offsets −lat, −vert below): the rail is seen
+            // at N(u − r), level on the dead-load state r (a `+` here doubled the deck's sag)
             if let Some(r) = &self.rail_reference {
-                lat += p.y.iter().map(|&(e, c)| c * r[e]).sum::<f64>();
-                vert += p.z.iter().map(|&(e, c)| c * r[e]).sum::<f64>();
+                lat -= p.y.iter().map(|&(e, c)| c * r[e]).sum::<f64>();
+                vert -= p.z.iter().map(|&(e, c)| c * r[e]).sum::<f64>();
             }
             let slot = &self.slot;
             let map = |terms: &[(usize, f64)], sign: f64, out: &mut Vec<(usize, f64)>| {

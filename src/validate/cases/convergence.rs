@@ -3,17 +3,12 @@
 //! count) at 350 km/h, run with Δt and Δt/2: the peak contact forces while the train is on the
 //! bridge (max Q, min Q, max |Y| over all wheels) change by less than 3 % (issue 10).
 //!
-//! Known failure, min Q. Measured (Δt vs Δt/2): max Q 75.80 vs 76.19 kN (0.5 %), max |Y| 3.83 vs
-//! 3.90 kN (1.7 %), min Q 19.27 vs 20.86 kN (−7.6 %); before the table-mode Hertz constants got
-//! the ½ of eq. 4.32 (Δt, Δt/2, Δt/4): min Q 19.37, 20.82, 20.92 kN. On the first
-//! three spans alone: min Q 27.78, 28.99, 28.90, 28.88 kN (Δt/8; −4.2 %), max |Y| 3.44, 3.32, 3.34,
-//! 3.34 kN (3.5 %), the same with Polach (27.76 … 28.87 kN; 3.40, 3.28 kN). The minimum is a wheel
-//! unloading just past a deck joint, where the rail kinks over the simply supported span ends (it
-//! is there without irregularities too: 31.17 kN at Δt vs 31.73 kN at Δt/8). The errors fall
-//! ≈ 10× per halving: clean convergence of a sharp, high-frequency event (wheel–track bounce,
-//! tens of Hz) that Δt = 0.004 s (chosen in §6.7.1 for 8 steps per 3 m wavelength at 350 km/h)
-//! resolves only to ≈ 4–7 %. Newton tolerance, contact tangent and irregularity sampling change
-//! it by ≤ 1 N; Newmark (α = 0) gives 28.04 kN on three spans. Not loosened.
+//! Measured (Δt vs Δt/2): max Q 70.32 vs 69.47 kN (+1.2 %), min Q 41.78 vs 42.43 kN (−1.5 %),
+//! max |Y| 3.60 vs 3.63 kN (−0.7 %): passes. Before the dead-load rail reference was subtracted
+//! with the right sign (coupling.rs `rail_reference`, session 8) the wheels ran over twice the
+//! deck's dead-load sag, with crests of ≈ 4.5e-3 rad at every deck joint; the wheel unloading just
+//! past each joint (min Q 19.27 vs 20.86 kN, −7.6 %) was a sharp wheel–track bounce that
+//! Δt = 0.004 s resolved only to ≈ 4–7 %, and it made this check fail.
 
 use crate::dynamics::direct::{simulate_full, DirectRun};
 use crate::dynamics::history::RunOptions;

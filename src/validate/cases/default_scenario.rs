@@ -17,10 +17,11 @@
 //! * `max_Q_no_eq_N`: wheel Q max without earthquake while the car is on the bridge (as the
 //!   thesis' figures; [`super::convergence::peaks`]) next to the thesis' 110 kN at 350 km/h
 //!   (§6.7.3.1), tolerance 30 % (different irregularity realisation and vehicle calibration).
-//!   Measured 75.8 kN (−31 %, fails). The whole run's maximum, 86.3 kN, which this check used
-//!   before, comes from the first step from rest at full speed on the irregular embankment
-//!   (t = 0.004 s), not from the bridge. With the Table 6.5 amplitude
-//!   (`--irregularity-amplitude thesis-table-6.5`) it is 81.0 kN, and with the 8-car train 77.8 kN.
+//!   Measured 70.3 kN (−36 %, fails; Q/Q0 = 1.28 against the thesis' 2.0 with the same
+//!   Q0 = 55 kN); with the Table 6.5 amplitude (`--irregularity-amplitude thesis-table-6.5`)
+//!   76.5 kN. Before the track was levelled on the dead-load state (session 8) it was 75.8 kN
+//!   (81.0 kN with the Table 6.5 amplitude). An older start's whole-run maximum, 86.3 kN, came
+//!   from the first step from rest at full speed on the irregular embankment, not from the bridge.
 //!
 //! `cars` sets the train length (the thesis uses 8 cars; fewer keep the case short).
 
