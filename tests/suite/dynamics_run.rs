@@ -235,13 +235,22 @@ fn a_smooth_track_is_level_over_the_deck_joints() {
     }
     eprintln!("smooth track on the bridge: Q/Q0 {lo:.3}–{hi:.3}");
     assert!(lo > 0.95 && hi < 1.05, "Q/Q0 {lo}–{hi}");
+    // The first step: the structure starts with the rate of its quasi-static state (statics.rs,
+    // `convected_velocity`). Measured Q/Q0 1.003–1.021; from a structure at rest 1.003–1.137.
+    // Tolerance ±4 %.
+    for w in &h.wheels {
+        let r = w.q_n[1] / w.static_load_n;
+        assert!((r - 1.0).abs() < 0.04, "{} first step Q/Q0 {r}", w.name());
+    }
 }
 
 // The first steps from the static state at full speed on the irregular track: the wheelsets start
 // with the velocities that make their contact points follow the profile (coupling.rs,
-// `rolling_velocities`). Reference: the static wheel load. Measured here (3 spans, one car,
-// 350 km/h, first 0.05 s): worst Q/Q0 1.569 (first step) when starting at rest, 0.731 with the
-// rolling start. Tolerance: Q/Q0 within 0.6–1.35.
+// `rolling_velocities`), and the structure with the rate of its quasi-static state
+// (statics.rs, `convected_velocity`). Reference: the static wheel load. Measured here (3 spans,
+// one car, 350 km/h, first 0.05 s): worst Q/Q0 1.569 (first step) when starting at rest, 0.731
+// with the rolling start, 0.704 once the track was levelled on the dead-load state, 1.211 with
+// the convected structure velocity as well. Tolerance: Q/Q0 within 0.6–1.35.
 #[test]
 fn a_train_starts_rolling_without_a_contact_force_jump() {
     let r = simulate_full(&short(0.05), &opts(350.0), false).unwrap();

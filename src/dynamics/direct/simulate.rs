@@ -310,9 +310,9 @@ pub(super) fn start_state(
     }
     let mut f0 = p.gravity.clone();
     external_load(&p.gravity, p.earthquake.as_ref(), 0.0, &mut f0);
-    let n = p.sys.n();
-    // the vehicles roll from the first step: their contact points follow the profile
-    let mut v = vec![0.0; n];
+    // the structure's deflection bowls move with the wheels (statics.rs, `convected_velocity`)
+    // and the vehicles roll from the first step: their contact points follow the profile
+    let mut v = std::mem::take(&mut st.v);
     for (e, ve) in coupling.rolling_velocities(0.0) {
         v[e] = ve;
     }
@@ -320,7 +320,7 @@ pub(super) fn start_state(
         t: 0.0,
         u: std::mem::take(&mut st.u),
         v,
-        a: vec![0.0; n],
+        a: vec![0.0; p.sys.n()],
         f_ext: f0,
         g: std::mem::take(&mut st.g),
     };

@@ -34,6 +34,9 @@ pub struct StaticState {
     pub u: Vec<f64>,
     /// Coupling force scattered on the equations (n).
     pub g: Vec<f64>,
+    /// Velocities (n) of the structure's quasi-static state as the train rolls on at its speed
+    /// ([`convected_velocity`]); zero on the vehicle equations.
+    pub v: Vec<f64>,
     /// Newton iterations.
     pub iterations: usize,
     /// Residual [m] of the second pass (wheelsets released laterally) when it did not converge: the
@@ -199,6 +202,7 @@ pub fn static_equilibrium(
         result = Some(StaticState {
             u,
             g,
+            v: Vec::new(),
             iterations,
             lateral_release_residual_m,
         });
@@ -213,5 +217,43 @@ pub fn static_equilibrium(
             _ => break,
         }
     }
-    Ok(result.expect("at least one pass"))
+    let mut st = result.expect("at least one pass");
+    st.v = convected_velocity(coupling, &mut block, n);
+    Ok(st)
+}
+
+/// Travel [m] of the central difference in [`convected_velocity`].
+const CONVECTION_STEP_M: f64 = 1e-3;
+
+/// Rate of the structure's quasi-static state as the train rolls on with its static wheel
+/// forces F: u(t) = K⁻¹ (f − Pᵀ(x(t)) F), so u̇ = −K⁻¹ (dPᵀ/dt) F, the deflection bowls moving
+/// with the wheels (dPᵀ/dt by a central difference over ±[`CONVECTION_STEP_M`] of travel; the
+/// vehicle rows of P do not move and cancel). Why: a structure at rest under wheels moving at
+/// speed is compressed ahead of each wheel in the first step and released behind it. Measured on
+/// a smooth track (two cars, one span, 350 km/h), worst Q/Q0 in the first 12 ms: 1.137 and 0.853
+/// from rest, 1.103 and 0.881 with this velocity (first step 1.008). What remains is the steady
+/// moving bowl's damping and inertia, which this quasi-static rate leaves out (a quasi-static
+/// initial acceleration as well changed it by < 0.01). The coupling is left prepared at t = 0.
+fn convected_velocity(
+    coupling: &mut TrainCoupling,
+    block: &mut StructureBlock,
+    n: usize,
+) -> Vec<f64> {
+    let mut rate = vec![0.0; n];
+    if coupling.speed == 0.0 {
+        return rate;
+    }
+    let tau = CONVECTION_STEP_M / coupling.speed.abs();
+    let (mut fc, mut fs) = (Vec::new(), Vec::new());
+    for (sign, t) in [(1.0, tau), (-1.0, -tau)] {
+        coupling.prepare(t);
+        coupling.last_forces_at_set(&mut fc);
+        coupling.expand_to_set(&fc, &mut fs);
+        for (k, &d) in coupling.dofs().iter().enumerate() {
+            rate[d] -= sign * fs[k] / (2.0 * tau);
+        }
+    }
+    coupling.prepare(0.0);
+    block.solve_in_place(&mut rate, 1);
+    rate
 }
