@@ -37,6 +37,16 @@
 //! contact point: the relative lateral wheelset displacement stays below the flange jump of the
 //! S1002/UIC60 pair (≈ 5.7–6.3 mm), and the case keeps table mode.
 //!
+//! Wheel profile (session 8, throw-away runs, detail run BS L = 20 m): the thesis' rig runs use a
+//! Shinkansen conic-and-arc wheel on JIS60 (§5.5.2.3, Fig. 5.24) under a narrow-gauge test car
+//! whose data are confidential. With the built-in approximations `cone40` and `shinkansen` on
+//! UIC60 the first wheelset does reach the flange: 10 and 5 flange steps at 300 km/h (table
+//! mode), but the impacts peak at 87 and 69 kN (online mode 58 and 57 kN; Δt = 0.001 s: 93 and
+//! 165 kN), 5–15× the thesis' 9–12 kN, and the carbody acceleration then falls with speed. A
+//! flange impact on the rigid rail is stiff (Hertz only), so its peak follows the lateral
+//! approach velocity, which our car and profiles do not share with the thesis' car; the case
+//! keeps the scenario's S1002 wheel and reports the missing impacts.
+//!
 //! Acceleration above the rear bogie: a_y + (x_rb − x_cg) ψ̈ of the carbody (yaw ψ), read from
 //! the carbody's free equations through extra output points of the passage.
 
