@@ -60,17 +60,15 @@ pub fn run(a: Args) -> Result<()> {
     let results = registry::run_cases(&cases, &ctx, |case, done| match done {
         None => eprintln!("validate: {} …", case.name),
         Some(r) => {
-            let n = r.output.records.len();
-            let p = r.output.records.iter().filter(|x| x.pass).count();
+            let ((n, p), _) = report::count(&r.output.records);
             eprintln!("validate: {} {p}/{n} pass ({:.1} s)", case.name, r.wall_s);
         }
     })?;
     report::write(&out, &results)?;
     let all = report::records(&results);
+    let ((n, p), reported) = report::count(&all);
     println!(
-        "{} of {} checks pass; wrote {} and {}",
-        all.iter().filter(|r| r.pass).count(),
-        all.len(),
+        "{p} of {n} checks pass ({reported} values reported without a tolerance); wrote {} and {}",
         out.join("validation.json").display(),
         out.join("report.md").display()
     );

@@ -47,6 +47,19 @@ impl ValidationRecord {
         Self::with_limit(case, quantity, value, reference, tolerance, tolerance, unit)
     }
 
+    /// A value reported next to its reference without a tolerance (informative: `pass` only says
+    /// that it is finite; `validation.json` writes the tolerance as null).
+    pub fn reported(case: &str, quantity: &str, value: f64, reference: f64, unit: &str) -> Self {
+        let mut r = Self::absolute(case, quantity, value, reference, f64::INFINITY, unit);
+        r.pass = value.is_finite();
+        r
+    }
+
+    /// Whether this is a [`Self::reported`] value, not a check.
+    pub fn is_reported_only(&self) -> bool {
+        self.tolerance.is_infinite()
+    }
+
     fn with_limit(
         case: &str,
         quantity: &str,

@@ -44,25 +44,33 @@ fn num(v: f64) -> String {
     }
 }
 
+/// ((checks, checks passed), values only reported) of `records`.
+pub fn count(records: &[ValidationRecord]) -> ((usize, usize), usize) {
+    let checks = records.iter().filter(|r| !r.is_reported_only());
+    let n = checks.clone().count();
+    let p = checks.filter(|r| r.pass).count();
+    ((n, p), records.len() - n)
+}
+
 /// The text of `report.md`: a summary, one table per case, the case notes and links to its plots.
 pub fn markdown(dir: &Path, results: &[CaseResult]) -> String {
     let all = records(results);
-    let passed = all.iter().filter(|r| r.pass).count();
+    let (checks, reported) = count(&all);
     let mut s = String::new();
     let _ = writeln!(s, "# railsafe validation report\n");
     let _ = writeln!(
         s,
-        "{passed} of {} checks pass. Tolerances are relative (fraction of the reference) unless the unit is `-` \
-         with reference 0, where they are absolute. Machine-readable: `validation.json`.\n",
-        all.len()
+        "{} of {} checks pass; {reported} more values are reported next to their reference without \
+         a tolerance (\"reported\"). Tolerances are relative (fraction of the reference) unless the \
+         unit is `-` with reference 0, where they are absolute. Machine-readable: `validation.json`.\n",
+        checks.1, checks.0
     );
     let _ = writeln!(
         s,
         "| case | checks | pass | wall time (s) |\n|---|---|---|---|"
     );
     for r in results {
-        let n = r.output.records.len();
-        let p = r.output.records.iter().filter(|x| x.pass).count();
+        let ((n, p), _) = count(&r.output.records);
         let _ = writeln!(s, "| {} | {n} | {p} | {:.2} |", r.name, r.wall_s);
     }
     for r in results {
@@ -81,9 +89,17 @@ pub fn markdown(dir: &Path, results: &[CaseResult]) -> String {
                 x.quantity,
                 num(x.value),
                 num(x.reference),
-                x.tolerance,
+                if x.is_reported_only() {
+                    "–".to_string()
+                } else {
+                    x.tolerance.to_string()
+                },
                 x.unit,
-                if x.pass { "yes" } else { "**no**" }
+                match (x.is_reported_only(), x.pass) {
+                    (true, _) => "reported",
+                    (false, true) => "yes",
+                    (false, false) => "**no**",
+                }
             );
         }
         for n in &r.output.notes {
@@ -120,6 +136,24 @@ mod tests {
         let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
         assert!(md.contains("1 of 2 checks pass") && md.contains("**no**"));
         assert_eq!(num(1.0012345), "1.00123");
+        // a value reported without a tolerance is listed as such and is not counted as a check
+        let reported = vec![CaseResult {
+            name: "default_scenario",
+            output: CaseOutput::from(vec![
+                ValidationRecord::relative("default_scenario", "a", 1.0, 1.0, 0.1, "-"),
+                ValidationRecord::reported("default_scenario", "q", 70e3, 110e3, "N"),
+            ]),
+            wall_s: 0.1,
+        }];
+        let md = markdown(dir.path(), &reported);
+        assert!(
+            md.contains("1 of 1 checks pass; 1 more values are reported"),
+            "{md}"
+        );
+        assert!(
+            md.contains("| q | 70000.0 | 110000 | – | N | reported |"),
+            "{md}"
+        );
         assert_eq!(num(2.5e-7), "2.50000e-7");
     }
 }

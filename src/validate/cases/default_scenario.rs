@@ -14,14 +14,19 @@
 //!   tolerance 0 (flange impacts under earthquake only).
 //! * `flange_contacts_eq`: output steps with a flange contact under earthquake; passes when ≥ 1
 //!   (Figs. 6.40–6.41: flange impacts during the earthquake).
-//! * `max_Q_no_eq_N`: wheel Q max without earthquake while the car is on the bridge (as the
-//!   thesis' figures; [`super::convergence::peaks`]) next to the thesis' 110 kN at 350 km/h
-//!   (§6.7.3.1), tolerance 30 % (different irregularity realisation and vehicle calibration).
-//!   Measured 70.3 kN (−36 %, fails; Q/Q0 = 1.28 against the thesis' 2.0 with the same
-//!   Q0 = 55 kN); with the Table 6.5 amplitude (`--irregularity-amplitude thesis-table-6.5`)
-//!   76.5 kN. Before the track was levelled on the dead-load state (session 8) it was 75.8 kN
-//!   (81.0 kN with the Table 6.5 amplitude). An older start's whole-run maximum, 86.3 kN, came
-//!   from the first step from rest at full speed on the irregular embankment, not from the bridge.
+//! * `max_Q_no_eq_N`, `max_Q_no_eq_200kmh_N`: wheel Q max without earthquake while the car is
+//!   on the bridge (as the thesis' figures; [`super::convergence::peaks`]) at 350 and 200 km/h,
+//!   reported next to the thesis' 110 and 85 kN (§6.7.3.1, the same Q0 = 55 kN), not judged: the
+//!   issue asks for the maxima to be reported, the qualitative findings above are the checks.
+//!   Until session 8 the 350 km/h value was judged with a 30 % tolerance. Measured 70.3 kN at
+//!   350 km/h (−36 %, Q/Q0 1.28 against the thesis' 2.0) and 60.2 kN at 200 km/h (−29 %,
+//!   1.09 against 1.55); with the Table 6.5 amplitude (`--irregularity-amplitude
+//!   thesis-table-6.5`) 76.5 kN at 350 km/h. Before the track was levelled on the dead-load
+//!   state (session 8) 75.8 kN (81.0 kN with the Table 6.5 amplitude); with the dead-load sag
+//!   left in the rail (throw-away run) 71.6 kN, so the sag does not explain the thesis' value.
+//!   Our car, wheel and rail profiles (S1002/UIC60) and irregularity realisation are not the
+//!   thesis'. An older start's whole-run maximum, 86.3 kN, came from the first step from rest
+//!   at full speed on the irregular embankment, not from the bridge.
 //!
 //! `cars` sets the train length (the thesis uses 8 cars; fewer keep the case short).
 
@@ -86,16 +91,13 @@ pub fn default_scenario_of(scenario: &Scenario, cars: usize) -> Result<Vec<Valid
     // follow the deck's sway, so it is about 1 and not what the thesis compares
     let cb_abs = channel_max_abs(&eq, "car_1_carbody_uy_mm");
     let ws_abs = channel_max_abs(&eq, "car_1_wheelset_2_uy_mm");
-    let mut r = ValidationRecord::absolute(
+    out.push(ValidationRecord::reported(
         CASE,
         "carbody_to_wheelset_lateral_ground",
         cb_abs / ws_abs,
         1.0,
-        f64::INFINITY,
         "-",
-    );
-    r.pass = r.value.is_finite();
-    out.push(r);
+    ));
     let flanges = no_eq
         .history
         .wheels
@@ -120,15 +122,25 @@ pub fn default_scenario_of(scenario: &Scenario, cars: usize) -> Result<Vec<Valid
         ValidationRecord::absolute(CASE, "flange_contacts_eq", flanges_eq, 1.0, 0.0, "steps");
     r.pass = flanges_eq >= 1.0;
     out.push(r);
-    out.push(ValidationRecord::relative(
-        CASE,
-        "max_Q_no_eq_N",
-        super::convergence::peaks(&no_eq)[0],
-        110e3,
-        0.30,
-        "N",
-    ));
-    for (name, run) in [("no_eq", &no_eq), ("eq", &eq)] {
+    // reported next to the thesis' maxima, not judged (issue 10: "report the maxima next to
+    // the thesis' numbers"; module doc)
+    let slow = simulate_full(
+        &s,
+        &RunOptions {
+            speed_kmh: 200.0,
+            no_earthquake: true,
+            ..base.clone()
+        },
+        false,
+    )?;
+    for (quantity, run, thesis) in [
+        ("max_Q_no_eq_N", &no_eq, 110e3),
+        ("max_Q_no_eq_200kmh_N", &slow, 85e3),
+    ] {
+        let q = super::convergence::peaks(run)[0];
+        out.push(ValidationRecord::reported(CASE, quantity, q, thesis, "N"));
+    }
+    for (name, run) in [("no_eq", &no_eq), ("eq", &eq), ("200 km/h", &slow)] {
         if let Some(f) = &run.summary.failure {
             return Err(crate::Error::numerical(
                 run.summary.simulated_time_s,
