@@ -22,6 +22,19 @@ fn opts(speed_kmh: f64) -> RunOptions {
     }
 }
 
+/// A passage at 350 km/h over `spans` spans of the default viaduct with `cars` cars, no
+/// irregularities and no earthquake; it must not fail.
+fn smooth_run(spans: usize, cars: usize) -> railsafe::dynamics::direct::DirectRun {
+    let mut s = Scenario::builtin();
+    s.structure.viaduct.spans = spans;
+    s.train.cars = cars;
+    s.excitation.irregularity.enabled = false;
+    s.excitation.seismic.enabled = false;
+    let r = simulate_full(&s, &opts(350.0), false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    r
+}
+
 // Case 5: wheel loads within 0.1 % of the static load on a rigid track, weight carried within 0.1 %
 // on the viaduct, and a car at rest on a rigid track stays at rest: drift < 1e-9 m in 10 s (issue 10).
 // Before the relative Newton test the wheelsets random-walked laterally by 2e-8 m.
@@ -181,13 +194,7 @@ fn flexibility_pool_is_reused_between_runs() {
 // ±40 % everywhere.
 #[test]
 fn wheels_run_onto_and_off_the_modelled_track_without_impacts() {
-    let mut s = Scenario::builtin();
-    s.structure.viaduct.spans = 1;
-    s.train.cars = 2;
-    s.excitation.irregularity.enabled = false;
-    s.excitation.seismic.enabled = false;
-    let r = simulate_full(&s, &opts(350.0), false).unwrap();
-    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let r = smooth_run(1, 2);
     let h = &r.history;
     // the leading wheelset ends beyond the model end (x = 51 m), the trailing car started before it
     let x_end = -8.0 + 350.0 / 3.6 * h.t[h.t.len() - 1];
@@ -216,13 +223,7 @@ fn wheels_run_onto_and_off_the_modelled_track_without_impacts() {
 // Tolerance: ±5 %.
 #[test]
 fn a_smooth_track_is_level_over_the_deck_joints() {
-    let mut s = Scenario::builtin();
-    s.structure.viaduct.spans = 3;
-    s.train.cars = 1;
-    s.excitation.irregularity.enabled = false;
-    s.excitation.seismic.enabled = false;
-    let r = simulate_full(&s, &opts(350.0), false).unwrap();
-    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let r = smooth_run(3, 1);
     let h = &r.history;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for w in &h.wheels {
