@@ -54,7 +54,7 @@ impl SetupArgs {
             inclination: self.inclination,
             gauge_mm: self.gauge_mm,
             flange_back_mm: self.flange_back_mm,
-            r0_mm: self.r0_mm,
+            r0_mm: Some(self.r0_mm),
             ..Default::default()
         }
     }

@@ -33,9 +33,17 @@
 //! contact in either mode (measured, 2-core machine, spans [20], speeds [300, 400] km/h): table
 //! mode max |Y| of the first wheelset 12.6 kN at 300 km/h and 14.6 kN at 400 km/h, 0 flange steps;
 //! online mode 11.5 kN and 10.7 kN, 0 flange steps, about 10× the wall time (3.0 s vs 0.3 s for
-//! the two runs; measured before the online law's second tread lobe and concavity ratio 1). So the missing flange impacts are not the table's single
-//! contact point: the relative lateral wheelset displacement stays below the flange jump of the
-//! S1002/UIC60 pair (≈ 5.7–6.3 mm), and the case keeps table mode.
+//! the two runs; measured before the online law's second tread lobe and concavity ratio 1). So the
+//! missing flange impacts are not the table's single contact point, and the case keeps table mode.
+//!
+//! Where the impacts of the plot are (`max_abs_dy_detail_mm`, reported against the outermost
+//! contact jump of the profile pair; measured with r0 = 430 mm): the contact point of S1002 on
+//! UIC60 1:40 jumps at |y| = 0.25 mm (on the tread, 0.027 → 0.064 rad), 5.05 mm (onto the
+//! tread/flange transition zone, 0.126 → 0.305 rad) and 6.25 mm (onto the flange, 0.505 → 1.223
+//! rad). In the detail run the first wheelset stops at 5.15 mm: its five sudden Y rises (13–15 kN,
+//! against the thesis' three 9–12 kN flange impacts) are impacts on the transition zone, below
+//! the 20° of a flange contact and on the tread side of the profile's maximum concave curvature
+//! (the thesis' tread/flange split, Fig. 4.4).
 //!
 //! Wheel profile (session 8, throw-away runs, detail run BS L = 20 m): the thesis' rig runs use a
 //! Shinkansen conic-and-arc wheel on JIS60 (§5.5.2.3, Fig. 5.24) under a narrow-gauge test car
@@ -58,6 +66,7 @@ use crate::dynamics::history::RunOptions;
 use crate::error::{Error, Result};
 use crate::excitation::irregularity::RailIrregularities;
 use crate::fe::Dof;
+use crate::model::vehicle::params_for;
 use crate::plot::{Chart, Series};
 use crate::scenario::solver::{ContactSearch, TrackKind};
 use crate::scenario::Scenario;
@@ -67,6 +76,11 @@ use std::time::Instant;
 
 /// Case name in the registry and `validation.json`.
 pub const NAME: &str = "rtri";
+
+/// Change of a wheel's rail contact parameter between two contact-table rows that counts as a
+/// jump of the contact point [m]: on the tread it moves by at most about 0.5 mm per 0.1 mm row
+/// (S1002/UIC60), a jump moves it by 5–11 mm.
+const CONTACT_JUMP_M: f64 = 2e-3;
 
 /// Deflection model of Fig. 5.20.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -219,6 +233,8 @@ pub struct RtriRun {
     pub y_first: [Vec<f64>; 2],
     /// Contact flags of the first wheelset, left and right (2 = flange).
     pub flag_first: [Vec<u8>; 2],
+    /// Relative lateral wheel–rail displacements of the first wheelset, left and right [m].
+    pub dy_first: [Vec<f64>; 2],
 }
 
 impl RtriRun {
@@ -229,6 +245,13 @@ impl RtriRun {
     /// max |Y| of the first wheelset [N].
     pub fn max_y(&self) -> f64 {
         self.y_first
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, y| m.max(y.abs()))
+    }
+    /// max |relative lateral wheel–rail displacement| of the first wheelset [m].
+    pub fn max_dy(&self) -> f64 {
+        self.dy_first
             .iter()
             .flatten()
             .fold(0.0f64, |m, y| m.max(y.abs()))
@@ -347,6 +370,7 @@ pub fn passage(
         acc_rear,
         y_first: [first[0].y_n.clone(), first[1].y_n.clone()],
         flag_first: [first[0].contact.clone(), first[1].contact.clone()],
+        dy_first: [first[0].dy_m.clone(), first[1].dy_m.clone()],
     })
 }
 
@@ -457,6 +481,48 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
          read from the axis).",
         shape.label(),
         d.max_y() * 1e-3
+    ));
+    // how far the first wheelset moves against the jumps of the contact point (contact table of
+    // the rig's profiles): the lateral impacts of the plot are where it reaches a jump
+    let wheel_radius = params_for(&rig.train, &rig.checker())?.wheel_radius;
+    let table = rig
+        .contact
+        .geometry
+        .for_wheel_radius(wheel_radius, &rig.source_name)?
+        .table(rig.solver.table_half_range_m, rig.solver.table_step_m)?;
+    let jumps: Vec<_> = table
+        .contact_jumps(CONTACT_JUMP_M)
+        .into_iter()
+        .filter(|j| j.y > 0.0)
+        .collect();
+    let outermost = jumps.last().map_or(f64::NAN, |j| j.y);
+    out.records.push(ValidationRecord::reported(
+        NAME,
+        "max_abs_dy_detail_mm",
+        d.max_dy() * 1e3,
+        outermost * 1e3,
+        "mm",
+    ));
+    let listed: Vec<String> = jumps
+        .iter()
+        .map(|j| {
+            format!(
+                "{:.2} mm ({:.3} → {:.3} rad)",
+                j.y * 1e3,
+                j.angles.0,
+                j.angles.1
+            )
+        })
+        .collect();
+    out.notes.push(format!(
+        "Detail run: max |relative lateral wheel–rail displacement| of the first wheelset {:.2} mm \
+         (reported against the outermost contact jump). Contact jumps of the profile pair at \
+         r0 = {:.0} mm (|y|, contact angle before → after): {}. Where the wheelset reaches a \
+         jump with a steeper contact beyond it, Y rises suddenly: the impacts of the plot. A \
+         contact counts as flange contact above 20° (0.35 rad).",
+        d.max_dy() * 1e3,
+        wheel_radius * 1e3,
+        listed.join(", ")
     ));
     let series = |k: usize| {
         d.t.iter()

@@ -115,3 +115,58 @@ fn a12_table_equals_online_on_the_grid() {
         );
     }
 }
+
+// The contact jumps of S1002/UIC60 1:40 (r0 460 mm, step 0.05 mm over ±8 mm): the jumps are
+// mirror images (same |y| on both sides, the other wheel), read outwards, and the outermost one
+// lands on the flange (contact angle above 1 rad, the flange flank's ≈ 70°; the Manchester
+// benchmark's flange contact starts near 6 mm). A 2 mm threshold on the rail contact parameter
+// separates them from the tread's continuous motion (≤ 0.5 mm per 0.1 mm row).
+#[test]
+fn contact_jumps_are_symmetric_and_end_on_the_flange() {
+    let s = setup();
+    let t = ContactTable::build(&s, -8e-3, 8e-3, 0.05e-3, &[], &SearchSettings::default()).unwrap();
+    let jumps = t.contact_jumps(2e-3);
+    let pos: Vec<_> = jumps.iter().filter(|j| j.y > 0.0).collect();
+    let neg: Vec<_> = jumps.iter().rev().filter(|j| j.y < 0.0).collect();
+    assert!(!pos.is_empty() && pos.len() == neg.len(), "{jumps:?}");
+    for (p, n) in pos.iter().zip(&neg) {
+        assert!((p.y + n.y).abs() < 0.06e-3, "{p:?} vs {n:?}");
+        assert_ne!(p.side, n.side);
+        assert!((p.angles.0 - n.angles.0).abs() < 0.02 && (p.angles.1 - n.angles.1).abs() < 0.02);
+    }
+    let last = pos.last().unwrap();
+    assert_eq!(last.side, Side::Right);
+    assert!(
+        last.angles.1 > 1.0 && last.angles.0 < last.angles.1,
+        "{last:?}"
+    );
+    assert!(last.y > 5e-3 && last.y < 7.5e-3, "{last:?}");
+}
+
+// The dynamics take the nominal rolling radius from the vehicle: an r0 left out becomes the
+// wheel radius, the same value is accepted, a different one is refused with the key named.
+#[test]
+fn geometry_follows_the_vehicle_wheel_radius() {
+    let c = ContactGeometryConfig::default();
+    assert_eq!(
+        c.for_wheel_radius(0.43, "s.toml").unwrap().r0_mm,
+        Some(430.0)
+    );
+    let same = ContactGeometryConfig {
+        r0_mm: Some(430.2),
+        ..Default::default()
+    };
+    assert!(same.for_wheel_radius(0.43, "s.toml").is_ok());
+    let other = ContactGeometryConfig {
+        r0_mm: Some(460.0),
+        ..Default::default()
+    };
+    let e = other
+        .for_wheel_radius(0.43, "s.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("s.toml") && e.contains("contact.geometry.r0_mm"),
+        "{e}"
+    );
+}

@@ -23,7 +23,8 @@ pub enum SearchMode {
 }
 
 /// Contact geometry set-up. Defaults: the Manchester benchmark (S1002 on UIC60 1:40, gauge 1435
-/// mm at 14 mm depth, flange-back 1360 mm, profile origin 70 mm from the flange back, r0 460 mm).
+/// mm at 14 mm depth, flange-back 1360 mm, profile origin 70 mm from the flange back); the nominal
+/// rolling radius is the vehicle's wheel radius in the dynamics and [`DEFAULT_R0_MM`] elsewhere.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ContactGeometryConfig {
@@ -47,8 +48,10 @@ pub struct ContactGeometryConfig {
     pub flange_back_mm: f64,
     /// Distance from the flange back to the wheel profile origin [mm]. Default 70 (S1002).
     pub profile_offset_mm: f64,
-    /// Nominal rolling radius [mm]. Default 460.
-    pub r0_mm: f64,
+    /// Nominal rolling radius [mm]. Default: none, i.e. the vehicle's wheel radius in the dynamics
+    /// (`run`, `study`, `validate`; a value that differs from it is refused) and
+    /// [`DEFAULT_R0_MM`] for a standalone wheelset.
+    pub r0_mm: Option<f64>,
     /// Contact search mode. Default `online`.
     pub mode: SearchMode,
 }
@@ -64,13 +67,40 @@ impl Default for ContactGeometryConfig {
             gauge_depth_mm: 14.0,
             flange_back_mm: 1360.0,
             profile_offset_mm: 70.0,
-            r0_mm: 460.0,
+            r0_mm: None,
             mode: SearchMode::Online,
         }
     }
 }
 
+/// Nominal rolling radius of a standalone wheelset (the Manchester benchmark) [mm].
+pub const DEFAULT_R0_MM: f64 = 460.0;
+
 impl ContactGeometryConfig {
+    /// This geometry for a vehicle whose wheels have the nominal radius `wheel_radius` [m]: the
+    /// contact table and the online search then use that radius (rolling radii, spin creepage).
+    /// An `r0_mm` given in the scenario that differs from it by more than 0.5 mm is refused,
+    /// naming `file`.
+    pub fn for_wheel_radius(&self, wheel_radius: f64, file: &str) -> Result<Self> {
+        let r_mm = wheel_radius * 1e3;
+        if let Some(r0) = self.r0_mm {
+            if !((r0 - r_mm).abs() <= 0.5) {
+                return Err(Error::input(
+                    file,
+                    "contact.geometry.r0_mm",
+                    format!(
+                        "got {r0} mm, but the vehicle's wheels have a nominal radius of {r_mm:.1} mm: \
+                         leave the key out (the dynamics use the vehicle's) or give that value"
+                    ),
+                ));
+            }
+        }
+        Ok(Self {
+            r0_mm: Some(r_mm),
+            ..self.clone()
+        })
+    }
+
     /// tan of the rail inclination (0 for `inclination` = 0).
     pub fn tan_cant(&self) -> Result<f64> {
         let n = self.inclination;
@@ -96,7 +126,7 @@ impl ContactGeometryConfig {
             self.gauge_depth_mm * 1e-3,
             self.flange_back_mm * 1e-3,
             self.profile_offset_mm * 1e-3,
-            self.r0_mm * 1e-3,
+            self.r0_mm.unwrap_or(DEFAULT_R0_MM) * 1e-3,
         )
     }
 

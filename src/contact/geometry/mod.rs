@@ -28,7 +28,7 @@ pub mod sweep;
 pub mod table;
 pub mod wheelset;
 
-pub use config::{ContactGeometryConfig, SearchMode};
+pub use config::{ContactGeometryConfig, SearchMode, DEFAULT_R0_MM};
 pub use conicity::DeltaR;
 pub use contact_point::{ContactPoint, Curvatures, SearchMethod};
 pub use elastic::{loaded_equilibrium, wheel_under_load, ElasticMaterial};
@@ -37,5 +37,5 @@ pub use profile::{Profile, ProfileKind, WheelPart};
 pub use search::{
     search_wheel, SearchSettings, SearchStatus, SearchWorkspace, WarmStart, WheelContact,
 };
-pub use table::{ContactTable, Field, FIELDS};
+pub use table::{ContactJump, ContactTable, Field, FIELDS};
 pub use wheelset::{equilibrium, wheel_on_rail, Equilibrium, Side, TrackSetup};

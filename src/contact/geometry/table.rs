@@ -38,6 +38,17 @@ pub enum Field {
 /// Number of values per row.
 pub const FIELDS: usize = 10;
 
+/// A jump of one wheel's contact point between two rows of a [`ContactTable`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactJump {
+    /// Lateral displacement midway between the two rows [m].
+    pub y: f64,
+    /// The wheel whose contact point jumps.
+    pub side: Side,
+    /// Its contact angle in the row nearer to y = 0 and in the row beyond [rad].
+    pub angles: (f64, f64),
+}
+
 /// A contact lookup table.
 #[derive(Debug, Clone)]
 pub struct ContactTable {
@@ -194,6 +205,39 @@ impl ContactTable {
                 .min_by_key(|i| i.abs_diff(iy))
                 .map(at);
             w.from_table = true;
+        }
+        out
+    }
+
+    /// The jumps of the contact points across the profiles on the zero-yaw line (the flange jumps
+    /// of §4.3.2.3, and jumps on the tread or onto the tread/flange transition zone): every pair
+    /// of neighbouring rows where a wheel's rail surface parameter changes by more than `jump_m`,
+    /// in the order of y.
+    pub fn contact_jumps(&self, jump_m: f64) -> Vec<ContactJump> {
+        let j = (0..self.n_yaw)
+            .min_by(|&a, &b| {
+                let y = |k: usize| (self.yaw0 + self.dyaw * k as f64).abs();
+                y(a).total_cmp(&y(b))
+            })
+            .unwrap_or(0);
+        let mut out = Vec::new();
+        for i in 0..self.n_y.saturating_sub(1) {
+            let (r0, r1) = (self.row(j, i), self.row(j, i + 1));
+            for (side, sr, angle) in [
+                (Side::Left, Field::LeftSr, Field::LeftAngle),
+                (Side::Right, Field::RightSr, Field::RightAngle),
+            ] {
+                let (sr, angle) = (sr as usize, angle as usize);
+                if (r1[sr] - r0[sr]).abs() > jump_m {
+                    let y = 0.5 * (self.y_at(i) + self.y_at(i + 1));
+                    let (inner, outer) = if y < 0.0 { (r1, r0) } else { (r0, r1) };
+                    out.push(ContactJump {
+                        y,
+                        side,
+                        angles: (inner[angle], outer[angle]),
+                    });
+                }
+            }
         }
         out
     }

@@ -155,7 +155,10 @@ pub(super) fn law_inputs(
     wheel_radius: f64,
 ) -> Result<(ContactTable, HertzConstants)> {
     let sol = &scenario.solver;
-    let g = &scenario.contact.geometry;
+    let g = scenario
+        .contact
+        .geometry
+        .for_wheel_radius(wheel_radius, &scenario.source_name)?;
     let table = g.table(sol.table_half_range_m, sol.table_step_m)?;
     let c = &scenario.contact.creep;
     let young = 2.0 * c.g_pa * (1.0 + c.nu);
@@ -209,7 +212,10 @@ pub(super) fn law_data<'a>(
     let online = match scenario.solver.contact_search {
         ContactSearch::Table => None,
         ContactSearch::Online => {
-            let g = &scenario.contact.geometry;
+            let g = scenario
+                .contact
+                .geometry
+                .for_wheel_radius(p.params.wheel_radius, &scenario.source_name)?;
             let c = &scenario.contact.creep;
             Some(OnlineGeometry::new(
                 g.setup()?,
