@@ -106,17 +106,23 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     let cfg = ContactGeometryConfig {
-        mode: if a.mode == Mode::Table {
+        mode: Some(if a.mode == Mode::Table {
             SearchMode::Table
         } else {
             SearchMode::Online
-        },
+        }),
         ..a.setup.config()
     };
     let points = points(&a)?;
     let normal = normal_model(&a)?;
     let setup = cfg.setup()?;
-    let rows = sweep_rows(&setup, &points, cfg.mode, normal, &cfg.search_settings())?;
+    let rows = sweep_rows(
+        &setup,
+        &points,
+        cfg.mode.unwrap_or_default(),
+        normal,
+        &cfg.search_settings(),
+    )?;
     write_csv(&a.out, &rows)?;
     if let Some(p) = &a.plot {
         plot(p, &setup, &rows)?;

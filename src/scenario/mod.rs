@@ -135,8 +135,47 @@ impl Scenario {
         self.study.grid(None, &self.source_name)?;
         self.ensemble.validate(&self.source_name)?;
         self.solver.validate(&self.source_name)?;
+        self.check_search_mode()?;
         // the car data with its overrides merged must be valid too
         crate::model::vehicle::params_for(&self.train, &c).map(|_| ())
+    }
+}
+
+impl Scenario {
+    /// `[contact.geometry] mode` (a standalone sweep's search) may only repeat the dynamics'
+    /// `[solver] contact_search`: a different value would otherwise be ignored silently.
+    fn check_search_mode(&self) -> Result<()> {
+        use crate::contact::geometry::config::SearchMode;
+        use solver::ContactSearch;
+        let Some(mode) = self.contact.geometry.mode else {
+            return Ok(());
+        };
+        let same = matches!(
+            (mode, self.solver.contact_search),
+            (SearchMode::Online, ContactSearch::Online) | (SearchMode::Table, ContactSearch::Table)
+        );
+        if same {
+            return Ok(());
+        }
+        let name = |m: SearchMode| {
+            if m == SearchMode::Online {
+                "online"
+            } else {
+                "table"
+            }
+        };
+        Err(Error::input(
+            &self.source_name,
+            "contact.geometry.mode",
+            format!(
+                "\"{}\" differs from solver.contact_search = \"{}\": the dynamics takes its contact search from solver.contact_search (\"table\" or \"online\"); set that key and remove this one",
+                name(mode),
+                match self.solver.contact_search {
+                    ContactSearch::Online => "online",
+                    ContactSearch::Table => "table",
+                }
+            ),
+        ))
     }
 }
 

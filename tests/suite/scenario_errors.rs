@@ -165,3 +165,20 @@ fn missing_file_is_an_input_error() {
     assert_eq!(e.exit_code(), 2);
     assert!(e.to_string().contains("/nonexistent/dir/s.toml"));
 }
+
+// `[contact.geometry] mode` used to be parsed and then ignored by the dynamics (which reads
+// `[solver] contact_search`): a different value is now refused, the same one accepted.
+#[test]
+fn geometry_mode_must_repeat_the_solver_contact_search() {
+    let (msg, _) = err("[contact.geometry]\nmode = \"online\"\n");
+    assert!(
+        msg.contains("contact.geometry.mode") && msg.contains("solver.contact_search"),
+        "{msg}"
+    );
+    for ok in [
+        "[contact.geometry]\nmode = \"table\"\n",
+        "[contact.geometry]\nmode = \"online\"\n[solver]\ncontact_search = \"online\"\n",
+    ] {
+        Scenario::parse(ok, "ok.toml").unwrap();
+    }
+}

@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// How the dynamics obtains the contact points.
+/// How a contact sweep obtains the contact points (`railsafe geometry --mode`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum SearchMode {
@@ -52,8 +52,10 @@ pub struct ContactGeometryConfig {
     /// (`run`, `study`, `validate`; a value that differs from it is refused) and
     /// [`DEFAULT_R0_MM`] for a standalone wheelset.
     pub r0_mm: Option<f64>,
-    /// Contact search mode. Default `online`.
-    pub mode: SearchMode,
+    /// Contact search mode of a standalone sweep (`railsafe geometry`). The dynamics takes its mode
+    /// from `[solver] contact_search` (default table); in a scenario this key may only repeat it
+    /// (a different value is refused, naming both keys). Default: none (sweeps search online).
+    pub mode: Option<SearchMode>,
 }
 
 impl Default for ContactGeometryConfig {
@@ -68,7 +70,7 @@ impl Default for ContactGeometryConfig {
             flange_back_mm: 1360.0,
             profile_offset_mm: 70.0,
             r0_mm: None,
-            mode: SearchMode::Online,
+            mode: None,
         }
     }
 }

@@ -16,7 +16,7 @@
 
 use super::coupling::TrainCoupling;
 use super::flexibility::{dense_flexibility, FlexCache, FlexPool};
-use super::setup::{build, Earthquake};
+use super::setup::{build_model, passage_of, Earthquake};
 use super::simulate::{
     coupling_of, external_load, flex_key, forces_at_rest, history_or_failure, law_data, law_inputs,
     new_history, record_wheels, start_state, step_count,
@@ -118,8 +118,10 @@ pub fn simulate_lockstep(
             fallback_steps: 0,
         });
     };
-    // the model is the same for every realisation (the offset moves the train, not its matrices)
-    let p0 = build(scenario, first)?;
+    // the model is the same for every realisation (the offset moves the train, not its matrices):
+    // assembled once
+    let model = build_model(scenario)?;
+    let p0 = passage_of(scenario, first, &model)?;
     let (table, hertz) = law_inputs(scenario, p0.params.wheel_radius)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
     let sys: LinearSystem = p0.sys.clone();
@@ -152,7 +154,7 @@ pub fn simulate_lockstep(
     let made: Vec<Result<Member>> = options
         .par_iter()
         .map(|o| {
-            let p = build(scenario, o)?;
+            let p = passage_of(scenario, o, &model)?;
             let law = law_data(scenario, &p, &table, hertz, creep_ref)?;
             let mut coupling = coupling_of(&p);
             let (state, _) = start_state(scenario, o, &p, &mut coupling, &law)?;

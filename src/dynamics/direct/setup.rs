@@ -139,11 +139,29 @@ fn mass_times_iota(sys: &LinearSystem, dofs: &DofMap, d: Dof) -> Vec<f64> {
     y
 }
 
-/// Builds the passage of `scenario` with `options`.
-pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
-    let s = scenario;
-    let sol = &s.solver;
-    let params = params_for(&s.train, &s.checker())?;
+/// The part of a passage that no run option changes: the FE model of viaduct + train, its
+/// linear system, the wheels (abscissae at the model's reference start), the rails and the
+/// static loads. The realisations of an ensemble share one (issue 8), so that it is assembled once.
+#[derive(Clone)]
+pub struct PassageModel {
+    sys: LinearSystem,
+    dofs: DofMap,
+    /// Wheels, `x0` at the reference start −lead_in.
+    wheels: Vec<WheelDef>,
+    wheelset_eqs: Vec<(usize, Dof)>,
+    track: RailTrack,
+    gravity: Vec<f64>,
+    /// `M ι` in the direction of the scenario's ground motion.
+    m_iota: Vec<f64>,
+    cars: Vec<CarInfo>,
+    params: VehicleParams,
+    deck_points: Vec<DeckPoint>,
+    dof_structure: usize,
+    dof_vehicle: usize,
+}
+
+/// Refuses a speed that is not a finite value ≥ 0.
+fn check_speed(options: &RunOptions) -> Result<f64> {
     let speed = options.speed_kmh / 3.6;
     if !(speed.is_finite() && speed >= 0.0) {
         return Err(Error::input(
@@ -152,6 +170,163 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
             format!("{}: expected a speed ≥ 0 km/h", options.speed_kmh),
         ));
     }
+    Ok(speed)
+}
+
+/// Builds the passage of `scenario` with `options`.
+pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
+    params_for(&scenario.train, &scenario.checker())?;
+    check_speed(options)?;
+    passage_of(scenario, options, &build_model(scenario)?)
+}
+
+/// Builds the option-independent part of the passages of `scenario`.
+pub fn build_model(scenario: &Scenario) -> Result<PassageModel> {
+    let s = scenario;
+    let sol = &s.solver;
+    let params = params_for(&s.train, &s.checker())?;
+    let n_cars = s.train.cars.max(1);
+    let lead_offset = 0.5 * (params.bogie_spacing + params.wheelbase);
+    // model
+    let (mut m, rails, rayleigh, deck_nodes, z_rail) = match sol.track {
+        TrackKind::Viaduct => {
+            let v = Viaduct::build(&s.structure)?;
+            let z = v.rails[0].z;
+            (v.model, Some(v.rails), Some(v.rayleigh), v.deck_nodes, z)
+        }
+        TrackKind::Rigid => (TaggedModel::new(), None, None, Vec::new(), 0.0),
+    };
+    // The train is modelled at the reference start −lead_in whatever the time offset, and its
+    // wheels' abscissae are shifted to the real start (`passage_of`): the round-off of absolute
+    // coordinates would otherwise make the vehicle matrices of every offset differ in the last
+    // bits, and the realisations of an ensemble could not share one factorised system (issue 8).
+    let x_model = -sol.lead_in_m;
+    let cars = add_train(
+        &mut m,
+        &params,
+        n_cars,
+        s.train.coupling,
+        &s.train.coupler,
+        x_model - lead_offset,
+        z_rail,
+    )?;
+    let asm = m.fe.assemble(&AssemblyOptions::default())?;
+    let mut damping = asm.c.clone();
+    if let Some(r) = rayleigh {
+        let keep = |e: ElementRef| {
+            let p = match e {
+                ElementRef::Beam(i) => m.beam_part[i],
+                ElementRef::Spring(i) => m.spring_part[i],
+                ElementRef::Mass(i) => m.mass_part[i],
+            };
+            !is_vehicle(p)
+        };
+        let (ks, ms) = part_matrices(&m.fe, &asm.dofs, &keep)?;
+        let extra = crate::fe::sparse::lin_comb(r.a0, &ms, r.a1, &ks)?;
+        damping = crate::fe::sparse::lin_comb(1.0, &damping, 1.0, &extra)?;
+    }
+    let sys = LinearSystem {
+        mass: asm.m.clone(),
+        damping,
+        stiffness: asm.k.clone(),
+    };
+    let dofs = asm.dofs.clone();
+    let n = sys.n();
+    let dof_vehicle = (0..n)
+        .filter(|&e| is_vehicle(m.node_part[dofs.free_owner(e).0 .0]))
+        .count();
+
+    let mut wheels = Vec::new();
+    let mut wheelset_eqs = Vec::new();
+    for car in &cars {
+        for w in &car.wheels {
+            let axle = w.wheelset - 4 * w.car + 1;
+            wheels.push(WheelDef {
+                car: w.car + 1,
+                axle,
+                bogie: if axle <= 2 { 1 } else { 2 },
+                side: if w.side.sign() > 0.0 { 0 } else { 1 },
+                x0: m.fe.nodes[w.node.0][0],
+                point: [Dof::Ux, Dof::Uy, Dof::Uz].map(|d| terms(&dofs, w.node, d)),
+                axle_y: terms(&dofs, w.wheelset_node, Dof::Uy),
+                yaw: terms(&dofs, w.wheelset_node, Dof::Rz),
+                roll: terms(&dofs, w.wheelset_node, Dof::Rx),
+                static_load: w.static_load,
+            });
+        }
+        for &ws in &car.wheelsets {
+            for d in Dof::ALL {
+                if let Some(e) = dofs.free_eq(ws, d) {
+                    wheelset_eqs.push((e, d));
+                }
+            }
+        }
+    }
+    let track = match &rails {
+        Some(r) => RailTrack::from_lines(r, &dofs, sol.rail_head_height_m)
+            .with_end_blend(s.structure.viaduct.embankment_length),
+        None => RailTrack::rigid(),
+    };
+    let deck_points = if deck_nodes.is_empty() {
+        Vec::new()
+    } else {
+        let mid = deck_nodes.len() / 2;
+        let mut spans = vec![0];
+        if mid != 0 {
+            spans.push(mid);
+        }
+        spans
+            .into_iter()
+            .map(|i| {
+                let nodes = &deck_nodes[i];
+                let node = nodes[nodes.len() / 2];
+                DeckPoint {
+                    name: format!("deck_span{}", i + 1),
+                    eqs: [dofs.free_eq(node, Dof::Uy), dofs.free_eq(node, Dof::Uz)],
+                }
+            })
+            .collect()
+    };
+
+    // loads
+    let gravity: Vec<f64> = mass_times_iota(&sys, &dofs, Dof::Uz)
+        .into_iter()
+        .map(|x| -GRAVITY * x)
+        .collect();
+    let direction = match s.excitation.seismic.direction {
+        Direction::Lateral => Dof::Uy,
+        Direction::Longitudinal => Dof::Ux,
+        Direction::Vertical => Dof::Uz,
+    };
+    let m_iota = mass_times_iota(&sys, &dofs, direction);
+    Ok(PassageModel {
+        sys,
+        dofs,
+        wheels,
+        wheelset_eqs,
+        track,
+        gravity,
+        m_iota,
+        cars,
+        params,
+        deck_points,
+        dof_structure: n - dof_vehicle,
+        dof_vehicle,
+    })
+}
+
+/// The passage of `scenario` with `options` on the shared `model` (built by [`build_model`] from
+/// the same scenario): the ground motion, the timing of eq. (6.1), the wheels at the real start
+/// and the irregularities of the realisation.
+pub fn passage_of(
+    scenario: &Scenario,
+    options: &RunOptions,
+    model: &PassageModel,
+) -> Result<Passage> {
+    let s = scenario;
+    let sol = &s.solver;
+    let params = &model.params;
+    let speed = check_speed(options)?;
     let base = Path::new(&s.source_name)
         .parent()
         .map(Path::to_path_buf)
@@ -219,124 +394,15 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
         (f64::INFINITY, f64::INFINITY)
     };
 
-    // model
-    let (mut m, rails, rayleigh, deck_nodes, z_rail) = match sol.track {
-        TrackKind::Viaduct => {
-            let v = Viaduct::build(&s.structure)?;
-            let z = v.rails[0].z;
-            (v.model, Some(v.rails), Some(v.rayleigh), v.deck_nodes, z)
-        }
-        TrackKind::Rigid => (TaggedModel::new(), None, None, Vec::new(), 0.0),
-    };
-    // The train is modelled at the reference start −lead_in whatever the time offset, and its
-    // wheels' abscissae are shifted to the real start: the round-off of absolute coordinates
-    // would otherwise make the vehicle matrices of every offset differ in the last bits, and the
-    // realisations of an ensemble could not share one factorised system (issue 8).
-    let x_model = -sol.lead_in_m;
-    let shift = x_start - x_model;
-    let cars = add_train(
-        &mut m,
-        &params,
-        n_cars,
-        s.train.coupling,
-        &s.train.coupler,
-        x_model - lead_offset,
-        z_rail,
-    )?;
-    let asm = m.fe.assemble(&AssemblyOptions::default())?;
-    let mut damping = asm.c.clone();
-    if let Some(r) = rayleigh {
-        let keep = |e: ElementRef| {
-            let p = match e {
-                ElementRef::Beam(i) => m.beam_part[i],
-                ElementRef::Spring(i) => m.spring_part[i],
-                ElementRef::Mass(i) => m.mass_part[i],
-            };
-            !is_vehicle(p)
-        };
-        let (ks, ms) = part_matrices(&m.fe, &asm.dofs, &keep)?;
-        let extra = crate::fe::sparse::lin_comb(r.a0, &ms, r.a1, &ks)?;
-        damping = crate::fe::sparse::lin_comb(1.0, &damping, 1.0, &extra)?;
-    }
-    let sys = LinearSystem {
-        mass: asm.m.clone(),
-        damping,
-        stiffness: asm.k.clone(),
-    };
-    let dofs = asm.dofs.clone();
-    let n = sys.n();
-    let dof_vehicle = (0..n)
-        .filter(|&e| is_vehicle(m.node_part[dofs.free_owner(e).0 .0]))
-        .count();
-
-    let mut wheels = Vec::new();
-    let mut wheelset_eqs = Vec::new();
-    for car in &cars {
-        for w in &car.wheels {
-            let axle = w.wheelset - 4 * w.car + 1;
-            wheels.push(WheelDef {
-                car: w.car + 1,
-                axle,
-                bogie: if axle <= 2 { 1 } else { 2 },
-                side: if w.side.sign() > 0.0 { 0 } else { 1 },
-                x0: m.fe.nodes[w.node.0][0] + shift,
-                point: [Dof::Ux, Dof::Uy, Dof::Uz].map(|d| terms(&dofs, w.node, d)),
-                axle_y: terms(&dofs, w.wheelset_node, Dof::Uy),
-                yaw: terms(&dofs, w.wheelset_node, Dof::Rz),
-                roll: terms(&dofs, w.wheelset_node, Dof::Rx),
-                static_load: w.static_load,
-            });
-        }
-        for &ws in &car.wheelsets {
-            for d in Dof::ALL {
-                if let Some(e) = dofs.free_eq(ws, d) {
-                    wheelset_eqs.push((e, d));
-                }
-            }
-        }
-    }
-    let track = match &rails {
-        Some(r) => RailTrack::from_lines(r, &dofs, sol.rail_head_height_m)
-            .with_end_blend(s.structure.viaduct.embankment_length),
-        None => RailTrack::rigid(),
-    };
-    let deck_points = if deck_nodes.is_empty() {
-        Vec::new()
-    } else {
-        let mid = deck_nodes.len() / 2;
-        let mut spans = vec![0];
-        if mid != 0 {
-            spans.push(mid);
-        }
-        spans
-            .into_iter()
-            .map(|i| {
-                let nodes = &deck_nodes[i];
-                let node = nodes[nodes.len() / 2];
-                DeckPoint {
-                    name: format!("deck_span{}", i + 1),
-                    eqs: [dofs.free_eq(node, Dof::Uy), dofs.free_eq(node, Dof::Uz)],
-                }
-            })
-            .collect()
-    };
-
-    // loads
-    let gravity: Vec<f64> = mass_times_iota(&sys, &dofs, Dof::Uz)
-        .into_iter()
-        .map(|x| -GRAVITY * x)
-        .collect();
+    let shift = x_start + sol.lead_in_m;
+    let mut wheels = model.wheels.clone();
+    wheels.iter_mut().for_each(|w| w.x0 += shift);
     let earthquake = record.map(|r| {
-        let d = match s.excitation.seismic.direction {
-            Direction::Lateral => Dof::Uy,
-            Direction::Longitudinal => Dof::Ux,
-            Direction::Vertical => Dof::Uz,
-        };
         let pga = r.acc.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         Earthquake {
             record: r,
             start_s: eq_start,
-            m_iota: mass_times_iota(&sys, &dofs, d),
+            m_iota: model.m_iota.clone(),
             pga_ms2: pga,
         }
     });
@@ -361,23 +427,23 @@ pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
     };
 
     Ok(Passage {
-        sys,
-        dofs,
+        sys: model.sys.clone(),
+        dofs: model.dofs.clone(),
         wheels,
-        wheelset_eqs,
-        track,
+        wheelset_eqs: model.wheelset_eqs.clone(),
+        track: model.track.clone(),
         irregularities,
-        gravity,
+        gravity: model.gravity.clone(),
         earthquake,
-        params,
-        cars,
+        params: model.params.clone(),
+        cars: model.cars.clone(),
         speed,
         t_end,
         bridge_entry_s,
         bridge_exit_s,
         x_start,
-        deck_points,
-        dof_structure: n - dof_vehicle,
-        dof_vehicle,
+        deck_points: model.deck_points.clone(),
+        dof_structure: model.dof_structure,
+        dof_vehicle: model.dof_vehicle,
     })
 }

@@ -13,8 +13,8 @@
 //! vertical approach is `δ_v = R + s e φ − Δz` and the normal penetration `δ_n = δ_v cos δ_s`.
 //! Normal force `N = K_h δ_n^{3/2}` (eq. 4.39) along `n = (0, −s sin δ, cos δ)` (towards the track
 //! centre for a positive contact angle). Creepages (eqs. 4.42–4.43, linearised):
-//! `ξ = (Δẋ − V Δr/r_c)/V`, `η = ((Δẏ − Vψ) cos δ + Δż s sin δ)/V`, `φ = (−s V sin δ / r + ψ̇ cos δ)/V`
-//! (V regularised), with the creep forces along `x` and `t_y = (0, cos δ, s sin δ)`. The spin moment
+//! `ξ = (Δẋ − V Δr/r_c)/V`, `η = ((Δẏ − Vψ) cos δ + Δż s sin δ)/V`, `φ = (−s V sin δ / r_c + ψ̇ cos δ)/V`
+//! (V regularised; the wheelset turns at Ω = V/r_c, r_c the centred rolling radius, in ξ and φ alike), with the creep forces along `x` and `t_y = (0, cos δ, s sin δ)`. The spin moment
 //! is not applied (small).
 //!
 //! Newton tangent: displacement derivatives by forward differences of the whole law; velocity
@@ -597,7 +597,7 @@ fn creep_input(
         fn_: p.normal,
         xi: (vel[0] - speed * (p.radius - rc) / rc) / v_eff,
         eta: ((vel[1] - speed * disp[4]) * ca + vel[2] * s * sa) / v_eff,
-        phi: (-s * speed * sa / p.radius + vel[3] * ca) / v_eff,
+        phi: (-s * speed * sa / rc + vel[3] * ca) / v_eff,
     };
     PointCreep {
         input,

@@ -207,6 +207,49 @@ mod tests {
         }
     }
 
+    /// The batched product gives each realisation exactly (bit for bit) the single product.
+    #[test]
+    fn batched_product_equals_single_products_bitwise() {
+        let m = sparse(3, &[(0, 0, 2.0), (1, 1, 3.0), (2, 2, 1.0)], "m").unwrap();
+        let c = sparse(3, &[(0, 1, 0.5), (1, 0, 0.5), (2, 2, 4.0)], "c").unwrap();
+        let k = [
+            (0, 0, 5.0),
+            (2, 0, -1.0),
+            (0, 2, -1.0),
+            (1, 1, 7.0),
+            (1, 2, 0.3),
+            (2, 1, 0.3),
+        ];
+        let k = sparse(3, &k, "k").unwrap();
+        let mut f = FusedMatrices::new(&m, &c, &k);
+        let (wp, wq, s) = ([1.5, -0.5, 2.0], [0.25, 1.0, -1.0], -0.1);
+        let vecs: Vec<[Vec<f64>; 3]> = (0..5)
+            .map(|r| {
+                let x = |o: f64| {
+                    (0..3)
+                        .map(|i| ((r * 3 + i) as f64 * 0.37 + o).sin())
+                        .collect()
+                };
+                [x(0.1), x(1.3), x(2.9)]
+            })
+            .collect();
+        let states: Vec<(&[f64], &[f64], &[f64])> = vecs
+            .iter()
+            .map(|v| (&v[0][..], &v[1][..], &v[2][..]))
+            .collect();
+        let kk = states.len();
+        let mut y = vec![0.5; 3 * kk];
+        let mut x3 = Vec::new();
+        f.apply_hht_multi(&mut y, &mut x3, &states, wp, wq, s);
+        for (r, v) in vecs.iter().enumerate() {
+            let mut one = vec![0.5; 3];
+            f.apply_hht(&mut one, &v[0], &v[1], &v[2], wp, wq, s);
+            for i in 0..3 {
+                assert_eq!(y[i * kk + r].to_bits(), one[i].to_bits(), "r {r} i {i}");
+            }
+        }
+    }
+
     /// Against three separate matrix–vector products (exact small data, round-off tolerance
     /// 1e-13), for symmetric matrices (upper-triangle storage) and a non-symmetric one (full).
     #[test]
