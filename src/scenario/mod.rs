@@ -147,33 +147,25 @@ impl Scenario {
     fn check_search_mode(&self) -> Result<()> {
         use crate::contact::geometry::config::SearchMode;
         use solver::ContactSearch;
-        let Some(mode) = self.contact.geometry.mode else {
-            return Ok(());
+        let name = |c: ContactSearch| match c {
+            ContactSearch::Online => "online",
+            ContactSearch::Table => "table",
         };
-        let same = matches!(
-            (mode, self.solver.contact_search),
-            (SearchMode::Online, ContactSearch::Online) | (SearchMode::Table, ContactSearch::Table)
-        );
-        if same {
+        let wanted = match self.contact.geometry.mode {
+            None => return Ok(()),
+            Some(SearchMode::Online) => ContactSearch::Online,
+            Some(SearchMode::Table) => ContactSearch::Table,
+        };
+        if wanted == self.solver.contact_search {
             return Ok(());
         }
-        let name = |m: SearchMode| {
-            if m == SearchMode::Online {
-                "online"
-            } else {
-                "table"
-            }
-        };
         Err(Error::input(
             &self.source_name,
             "contact.geometry.mode",
             format!(
                 "\"{}\" differs from solver.contact_search = \"{}\": the dynamics takes its contact search from solver.contact_search (\"table\" or \"online\"); set that key and remove this one",
-                name(mode),
-                match self.solver.contact_search {
-                    ContactSearch::Online => "online",
-                    ContactSearch::Table => "table",
-                }
+                name(wanted),
+                name(self.solver.contact_search)
             ),
         ))
     }

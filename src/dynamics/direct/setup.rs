@@ -175,7 +175,7 @@ fn check_speed(options: &RunOptions) -> Result<f64> {
 
 /// Builds the passage of `scenario` with `options`.
 pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
-    params_for(&scenario.train, &scenario.checker())?;
+    // a bad speed is refused before the model is assembled
     check_speed(options)?;
     passage_of(scenario, options, &build_model(scenario)?)
 }
