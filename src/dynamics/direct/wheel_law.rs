@@ -14,8 +14,9 @@
 //! Normal force `N = K_h δ_n^{3/2}` (eq. 4.39) along `n = (0, −s sin δ, cos δ)` (towards the track
 //! centre for a positive contact angle). Creepages (eqs. 4.42–4.43, linearised):
 //! `ξ = (Δẋ − V Δr/r_c)/V`, `η = ((Δẏ − Vψ) cos δ + Δż s sin δ)/V`, `φ = (−s V sin δ / r_c + ψ̇ cos δ)/V`
-//! (V regularised; the wheelset turns at Ω = V/r_c, r_c the centred rolling radius, in ξ and φ alike), with the creep forces along `x` and `t_y = (0, cos δ, s sin δ)`. The spin moment
-//! is not applied (small).
+//! (V regularised; the wheelset turns at Ω = V/r_c, r_c the centred rolling radius, in ξ and φ
+//! alike), with the creep forces along `x` and `t_y = (0, cos δ, s sin δ)`. The spin moment is not
+//! applied (small).
 //!
 //! Newton tangent: displacement derivatives by forward differences of the whole law; velocity
 //! derivatives from the creep model's Jacobian (`[solver] creep_tangent = "consistent"`, default) or
