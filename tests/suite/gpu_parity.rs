@@ -151,11 +151,12 @@ fn contact_table_kernel_matches_cpu() {
             y: &y,
             yaw: &yaw,
         };
-        let (mut cpu, mut out) = (vec![0.0; n * 10], vec![0.0; n * 10]);
+        let nf = railsafe::contact::geometry::FIELDS;
+        let (mut cpu, mut out) = (vec![0.0; n * nf], vec![0.0; n * nf]);
         CpuBackend.contact_geometry(&b, &mut cpu).unwrap();
         g.contact_geometry(&b, &mut out).unwrap();
-        for f in 0..10 {
-            let d = field_rel_diff(&out, &cpu, 10, f);
+        for f in 0..nf {
+            let d = field_rel_diff(&out, &cpu, nf, f);
             assert!(
                 d < TOL,
                 "contact table (n_yaw {n_yaw}) field {f}: {d:.3e} ≥ {TOL:e}"
