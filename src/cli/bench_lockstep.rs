@@ -79,8 +79,7 @@ pub struct LockstepRecord {
     pub max_abs_diff_force_n: f64,
     pub max_abs_diff_disp_m: f64,
     pub identical: bool,
-    /// Realisations run alone throughout (other matrices) and steps taken alone (cut-backs).
-    pub left_batch: usize,
+    /// Steps taken alone (cut-backs).
     pub fallback_steps: usize,
     /// Stage times per realisation.
     pub lockstep_stages: Stages,
@@ -205,7 +204,6 @@ pub fn run(a: LockstepArgs) -> Result<()> {
         max_abs_diff_force_n: df,
         max_abs_diff_disp_m: dd,
         identical: df == 0.0 && dd == 0.0,
-        left_batch: lock.left_batch,
         fallback_steps: lock.fallback_steps,
         lockstep_stages: stages_of(&lock.timers, lock.setup_s, lock.contact_s, k),
         independent_stages: independent_stages(&summaries),
@@ -255,11 +253,14 @@ fn print_record(r: &LockstepRecord) {
         r.ratio, r.cpu_ratio, r.lockstep_cpu_s, r.independent_cpu_s
     );
     println!(
-        "histories {} (max |dF| {:.3e} N, |du| {:.3e} m); {} realisations alone, {} steps taken alone",
-        if r.identical { "bit-identical" } else { "differ" },
+        "histories {} (max |dF| {:.3e} N, |du| {:.3e} m); {} steps taken alone",
+        if r.identical {
+            "bit-identical"
+        } else {
+            "differ"
+        },
         r.max_abs_diff_force_n,
         r.max_abs_diff_disp_m,
-        r.left_batch,
         r.fallback_steps
     );
     println!("per realisation [s] (stage times summed over threads):");

@@ -105,24 +105,16 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let cfg = ContactGeometryConfig {
-        mode: Some(if a.mode == Mode::Table {
-            SearchMode::Table
-        } else {
-            SearchMode::Online
-        }),
-        ..a.setup.config()
+    let mode = if a.mode == Mode::Table {
+        SearchMode::Table
+    } else {
+        SearchMode::Online
     };
+    let cfg = a.setup.config();
     let points = points(&a)?;
     let normal = normal_model(&a)?;
     let setup = cfg.setup()?;
-    let rows = sweep_rows(
-        &setup,
-        &points,
-        cfg.mode.unwrap_or_default(),
-        normal,
-        &cfg.search_settings(),
-    )?;
+    let rows = sweep_rows(&setup, &points, mode, normal, &cfg.search_settings())?;
     write_csv(&a.out, &rows)?;
     if let Some(p) = &a.plot {
         plot(p, &setup, &rows)?;

@@ -145,29 +145,23 @@ impl Scenario {
     /// `[contact.geometry] mode` (a standalone sweep's search) may only repeat the dynamics'
     /// `[solver] contact_search`: a different value would otherwise be ignored silently.
     fn check_search_mode(&self) -> Result<()> {
-        use crate::contact::geometry::config::SearchMode;
         use solver::ContactSearch;
         let name = |c: ContactSearch| match c {
             ContactSearch::Online => "online",
             ContactSearch::Table => "table",
         };
-        let wanted = match self.contact.geometry.mode {
-            None => return Ok(()),
-            Some(SearchMode::Online) => ContactSearch::Online,
-            Some(SearchMode::Table) => ContactSearch::Table,
-        };
-        if wanted == self.solver.contact_search {
-            return Ok(());
+        match self.contact.geometry.mode {
+            Some(mode) if mode != self.solver.contact_search => Err(Error::input(
+                &self.source_name,
+                "contact.geometry.mode",
+                format!(
+                    "\"{}\" differs from solver.contact_search = \"{}\": the dynamics takes its contact search from solver.contact_search (\"table\" or \"online\"); set that key and remove this one",
+                    name(mode),
+                    name(self.solver.contact_search)
+                ),
+            )),
+            _ => Ok(()),
         }
-        Err(Error::input(
-            &self.source_name,
-            "contact.geometry.mode",
-            format!(
-                "\"{}\" differs from solver.contact_search = \"{}\": the dynamics takes its contact search from solver.contact_search (\"table\" or \"online\"); set that key and remove this one",
-                name(wanted),
-                name(self.solver.contact_search)
-            ),
-        ))
     }
 }
 

@@ -3,19 +3,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// How the wheel–rail contact geometry is evaluated during the time integration.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ContactSearch {
-    /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast): one
-    /// contact point per wheel, fixed Hertz curvatures (`rail_crown_radius_m`, wheel radius).
-    Table,
-    /// Online search (§4.3.2) at every evaluation of the law: up to three contact points per
-    /// wheel (tread, a second tread lobe, flange), each with its own penetration, contact angle, rolling radius and
-    /// Hertz constants from its local curvatures; warm-started from the previous step, the flange
-    /// jump predicted by the lookup table. Slower (see `src/validate/rtri.rs` for measured ratios).
-    Online,
-}
+/// How the wheel–rail contact geometry is evaluated during the time integration (the contact
+/// geometry's search mode, one enum for the dynamics and the sweeps).
+pub use crate::contact::geometry::SearchMode as ContactSearch;
 
 /// Velocity tangent of the creep forces in the Newton matrix of a step (`[solver] creep_tangent`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

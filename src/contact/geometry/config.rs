@@ -11,14 +11,20 @@ use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// How a contact sweep obtains the contact points (`railsafe geometry --mode`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+/// How the contact points are obtained: by the dynamics (`[solver] contact_search`, where the
+/// scenario module names it `ContactSearch`) and by a sweep (`railsafe geometry --mode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SearchMode {
-    /// Online search (convex Newton + concave search) at every evaluation (default).
-    #[default]
+    /// Online search (§4.3.2: convex Newton + concave search) at every evaluation of the law: up
+    /// to three contact points per wheel (tread, a second tread lobe, flange), each with its own
+    /// penetration, contact angle, rolling radius and Hertz constants from its local curvatures;
+    /// warm-started from the previous step, the flange jump predicted by the lookup table. Slower
+    /// (see `src/validate/rtri.rs` for measured ratios).
     Online,
-    /// Interpolation of the rigid-wheelset lookup table (Appendix A).
+    /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast): one
+    /// contact point per wheel, fixed Hertz curvatures (`[solver] rail_crown_radius_m`, wheel
+    /// radius).
     Table,
 }
 

@@ -45,8 +45,6 @@ pub struct LockstepOutcome {
     pub setup_s: f64,
     /// Contact-table and creep evaluations, summed over the realisations [s].
     pub contact_s: f64,
-    /// Realisations that ran alone throughout (their matrices differ from the batch's in some bit).
-    pub left_batch: usize,
     /// Steps taken alone after a failed full step in the batch (cut-backs), all realisations.
     pub fallback_steps: usize,
 }
@@ -65,8 +63,6 @@ struct Member<'a> {
     f1: Vec<f64>,
     p: Vec<f64>,
     steps: u64,
-    /// Own stepper on the realisation's own matrices (they differ from the batch's).
-    own: Option<Stepper>,
     /// Stepper on the batch's matrices for the steps a full step failed (kept for reuse).
     fallback: Option<Stepper>,
     /// Whether this step's lockstep attempt failed (the realisation then leaves the batch).
@@ -114,7 +110,6 @@ pub fn simulate_lockstep(
             timers: StageTimers::default(),
             setup_s: 0.0,
             contact_s: 0.0,
-            left_batch: 0,
             fallback_steps: 0,
         });
     };
@@ -158,22 +153,6 @@ pub fn simulate_lockstep(
             let law = law_data(scenario, &p, &table, hertz, creep_ref)?;
             let mut coupling = coupling_of(&p);
             let (state, _) = start_state(scenario, o, &p, &mut coupling, &law)?;
-            // a realisation whose matrices differ from the batch's (in any bit) runs alone
-            let own = if same_system(&p.sys, &sys) && coupling.vehicle_eqs() == vehicle_eqs {
-                None
-            } else {
-                Some(Stepper::new(
-                    p.sys.clone(),
-                    params,
-                    state.clone(),
-                    window,
-                    sol.newton_tolerance_m,
-                    sol.max_iterations,
-                    sol.max_cutbacks,
-                    &coupling,
-                    None,
-                )?)
-            };
             let mut hist = new_history(&p, o);
             forces_at_rest(&mut coupling, &law, &state.u);
             record_wheels(&mut hist, &coupling, &state);
@@ -189,7 +168,6 @@ pub fn simulate_lockstep(
                 f1: vec![0.0; n],
                 p: vec![0.0; n],
                 steps: step_count(&p, sol.dt),
-                own,
                 fallback: None,
                 failed: false,
                 failure: None,
@@ -216,21 +194,13 @@ pub fn simulate_lockstep(
     let mut bufs: Vec<ChunkBuffers> = (0..threads).map(|_| ChunkBuffers::default()).collect();
     let max_steps = slots.iter().flatten().map(|m| m.steps).max().unwrap_or(0);
     let nv = vehicle_eqs.len();
-    let left_batch = slots.iter().flatten().filter(|m| m.own.is_some()).count();
     let mut fallback_steps = 0;
     for k in 1..=max_steps {
-        let mut batch: Vec<&mut Member> = Vec::new();
-        let mut alone: Vec<&mut Member> = Vec::new();
-        for m in slots.iter_mut().flatten() {
-            if k > m.steps || m.failure.is_some() {
-                continue;
-            }
-            if m.own.is_some() {
-                alone.push(m);
-            } else {
-                batch.push(m);
-            }
-        }
+        let mut batch: Vec<&mut Member> = slots
+            .iter_mut()
+            .flatten()
+            .filter(|m| k <= m.steps && m.failure.is_none())
+            .collect();
         // coupled sets at t + Δt and the rail columns they need (computed once for the batch)
         let start = Instant::now();
         let mut rail: Vec<usize> = Vec::new();
@@ -254,24 +224,10 @@ pub fn simulate_lockstep(
             limits: (sol.newton_tolerance_m, sol.max_iterations),
         };
         let chunk = batch.len().div_ceil(threads).max(1);
-        rayon::join(
-            || {
-                batch
-                    .par_chunks_mut(chunk)
-                    .zip(bufs.par_iter_mut())
-                    .for_each(|(ms, buf)| chunk_step(ms, buf, &shared, nv))
-            },
-            || {
-                alone.par_iter_mut().for_each(|m| {
-                    let Member { own, .. } = &mut **m;
-                    let mut s = own.take();
-                    if let Some(st) = s.as_mut() {
-                        m.failure = step_alone(st, m);
-                    }
-                    m.own = s;
-                })
-            },
-        );
+        batch
+            .par_chunks_mut(chunk)
+            .zip(bufs.par_iter_mut())
+            .for_each(|(ms, buf)| chunk_step(ms, buf, &shared, nv));
         // a failed full step in the batch: the step alone from the state before it, then back
         fallback_steps += batch.iter().filter(|m| m.failed).count();
         batch.par_iter_mut().filter(|m| m.failed).for_each(|m| {
@@ -305,8 +261,7 @@ pub fn simulate_lockstep(
                 && m.failure.is_none()
                 && (k as usize % sol.output_every == 0 || k == m.steps)
             {
-                let st = m.own.as_ref().map_or(&m.state, |s| &s.state);
-                record_wheels(&mut m.hist, &m.coupling, st);
+                record_wheels(&mut m.hist, &m.coupling, &m.state);
             }
         }
     }
@@ -323,7 +278,7 @@ pub fn simulate_lockstep(
         .map(|(m, e)| match (m, e) {
             (Some(m), _) => {
                 add_timers(&mut timers, &m.timers);
-                for s in m.own.iter().chain(&m.fallback) {
+                if let Some(s) = &m.fallback {
                     add_timers(&mut timers, &s.timers);
                 }
                 contact_s += (m.law.search_time.get() + m.law.creep_time.get()).as_secs_f64();
@@ -338,27 +293,8 @@ pub fn simulate_lockstep(
         timers,
         setup_s,
         contact_s,
-        left_batch,
         fallback_steps,
     })
-}
-
-/// Whether two linear systems are the same matrices, bit for bit.
-fn same_system(a: &LinearSystem, b: &LinearSystem) -> bool {
-    let same = |x: &faer::sparse::SparseColMat<usize, f64>,
-                y: &faer::sparse::SparseColMat<usize, f64>| {
-        let (x, y) = (x.as_ref(), y.as_ref());
-        x.nrows() == y.nrows()
-            && x.symbolic().col_ptr() == y.symbolic().col_ptr()
-            && x.symbolic().row_idx() == y.symbolic().row_idx()
-            && x.symbolic().col_nnz() == y.symbolic().col_nnz()
-            && x.val().len() == y.val().len()
-            && x.val()
-                .iter()
-                .zip(y.val())
-                .all(|(p, q)| p.to_bits() == q.to_bits())
-    };
-    same(&a.mass, &b.mass) && same(&a.damping, &b.damping) && same(&a.stiffness, &b.stiffness)
 }
 
 fn add_timers(to: &mut StageTimers, t: &StageTimers) {
@@ -370,8 +306,8 @@ fn add_timers(to: &mut StageTimers, t: &StageTimers) {
     to.update += t.update;
 }
 
-/// One step of a realisation on `stepper` (its own, or the fallback holding its state); the
-/// failure message, if any.
+/// One step of a realisation on `stepper` (the fallback holding its state); the failure message,
+/// if any.
 fn step_alone(s: &mut Stepper, m: &mut Member) -> Option<String> {
     let (g, eq) = (&m.gravity, m.earthquake.as_ref());
     let mut load = |t: f64, f: &mut [f64]| external_load(g, eq, t, f);
