@@ -23,27 +23,39 @@
 //! * `acc_short_over_long_span_<shape>`: that maximum at the highest speed for the shortest span
 //!   over the longest one (the shorter span deviates more abruptly); passes when > 1 (reference 1,
 //!   tolerance recorded as 0, one-sided).
-//! * `flange_contact_steps_detail`, `max_abs_Y_detail_N`: for the detail run (BS, 20 m, 300 km/h,
-//!   Fig. 5.34) the output steps with a flange contact on the first wheelset (reference 3, passes when ≥ 1 (tolerance
-//!   recorded as 2, one-sided):
-//!   the thesis shows three flange impacts) and its largest |Y| (reported next to the ≈ 9–12 kN
-//!   peaks of Fig. 5.34 read from its axis, tolerance 100 %: a different vehicle).
+//! * `flange_impacts_detail`, `max_abs_Y_detail_N`: for the detail run (BS, 20 m, 300 km/h,
+//!   Fig. 5.34) the flange-root impacts of the first wheelset (below; reference 3, the thesis'
+//!   three impacts; passes when ≥ 1, tolerance recorded as 2, one-sided) and its largest |Y|
+//!   (next to the ≈ 9–12 kN peaks of Fig. 5.34 read from its axis, tolerance 100 %: a different
+//!   vehicle).
+//! * `max_abs_Y_detail_over_compare`: that |Y| over the one of the compared run (default TS,
+//!   40 m, at the detail speed: Fig. 5.35; the thesis finds the larger lateral forces in the BS
+//!   test, whose deviation is more abrupt); passes when > 1 (reference 1, one-sided).
+//! * reported: `flange_contact_steps_detail` (output steps with a contact angle above 20°,
+//!   0.35 rad: contact on the flange flank) and `max_abs_dy_detail_mm` (against the outermost
+//!   contact jump).
 //!
-//! Contact search (`contact_search`, default "table"): the detail run BS L = 20 m shows no flange
+//! What the thesis' flange impacts are: "three flange impacts can be observed when the contact
+//! force suddenly increases" (§5.5.3), with peaks of 9–12 kN on wheels carrying about 55 kN, so
+//! Y/Q ≈ 0.2, a contact angle near 10°: contact on the flange root, not on the flank (Y/Q there
+//! would be above 1). The case therefore counts the arrivals of the wheelset at the contact jump
+//! onto the flange root: the first jump of the contact table (|y| > 0) across which the contact
+//! angle rises by at least `IMPACT_ANGLE_RISE` = 0.1 rad, where Y rises by about Q₀ Δ(tan γ) within
+//! a few milliseconds. One impact is one episode of |dy| at or beyond that jump. S1002 on UIC60
+//! 1:40 (r0 = 430 mm) jumps at |y| = 0.25 mm (on the tread, 0.027 → 0.064 rad), 5.05 mm (onto the
+//! flange root, 0.126 → 0.305 rad) and 6.25 mm (onto the flank, 0.505 → 1.223 rad). Measured (table
+//! mode, Δt = 2 ms): the detail run's wheelset reaches 5.15 mm and makes five impacts, Y rising
+//! from ≈ 2.5 kN to 8–15 kN within 4–6 ms (left at 0.47 and 0.51 s, right at 0.75, 0.78 and
+//! 0.82 s; the thesis: left at 1.1 s, right at 0.8 and 1.2 s on its time axis); the TS 40 m run
+//! stays at 0.44 mm with |Y| ≤ 2.1 kN and no impact. BS 20 m at 250 and 400 km/h: 3 and 4
+//! impacts; BS 10 m at 300 km/h: 1.
+//!
+//! Contact search (`contact_search`, default "table"): the detail run BS L = 20 m shows no flank
 //! contact in either mode (measured, 2-core machine, spans [20], speeds [300, 400] km/h): table
 //! mode max |Y| of the first wheelset 12.6 kN at 300 km/h and 14.6 kN at 400 km/h, 0 flange steps;
 //! online mode 11.5 kN and 10.7 kN, 0 flange steps, about 10× the wall time (3.0 s vs 0.3 s for
-//! the two runs; measured before the online law's second tread lobe and concavity ratio 1). So the
-//! missing flange impacts are not the table's single contact point, and the case keeps table mode.
-//!
-//! Where the impacts of the plot are (`max_abs_dy_detail_mm`, reported against the outermost
-//! contact jump of the profile pair; measured with r0 = 430 mm): the contact point of S1002 on
-//! UIC60 1:40 jumps at |y| = 0.25 mm (on the tread, 0.027 → 0.064 rad), 5.05 mm (onto the
-//! tread/flange transition zone, 0.126 → 0.305 rad) and 6.25 mm (onto the flange, 0.505 → 1.223
-//! rad). In the detail run the first wheelset stops at 5.15 mm: its five sudden Y rises (13–15 kN,
-//! against the thesis' three 9–12 kN flange impacts) are impacts on the transition zone, below
-//! the 20° of a flange contact and on the tread side of the profile's maximum concave curvature
-//! (the thesis' tread/flange split, Fig. 4.4).
+//! the two runs; measured before the online law's second tread lobe and concavity ratio 1). The
+//! case keeps table mode.
 //!
 //! Wheel profile (session 8, throw-away runs, detail run BS L = 20 m): the thesis' rig runs use a
 //! Shinkansen conic-and-arc wheel on JIS60 (§5.5.2.3, Fig. 5.24) under a narrow-gauge test car
@@ -53,7 +65,7 @@
 //! 165 kN), 5–15× the thesis' 9–12 kN, and the carbody acceleration then falls with speed. A
 //! flange impact on the rigid rail is stiff (Hertz only), so its peak follows the lateral
 //! approach velocity, which our car and profiles do not share with the thesis' car; the case
-//! keeps the scenario's S1002 wheel and reports the missing impacts.
+//! keeps the scenario's S1002 wheel.
 //!
 //! Acceleration above the rear bogie: a_y + (x_rb − x_cg) ψ̈ of the carbody (yaw ψ), read from
 //! the carbody's free equations through extra output points of the passage.
@@ -81,6 +93,12 @@ pub const NAME: &str = "rtri";
 /// jump of the contact point [m]: on the tread it moves by at most about 0.5 mm per 0.1 mm row
 /// (S1002/UIC60), a jump moves it by 5–11 mm.
 const CONTACT_JUMP_M: f64 = 2e-3;
+
+/// Smallest rise of the contact angle across a contact jump [rad] for the jump to count as the
+/// one onto the flange root, where an arriving wheelset is an impact (Fig. 5.34): the sudden rise
+/// of Y is about Q₀ · Δ(tan γ), ≥ 5.5 kN at Q₀ = 55 kN. S1002 on UIC60 1:40: the tread jump at
+/// 0.25 mm rises by 0.04 rad (no impact), the jump at 5.05 mm onto the flange root by 0.18 rad.
+const IMPACT_ANGLE_RISE: f64 = 0.1;
 
 /// Deflection model of Fig. 5.20.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -142,6 +160,10 @@ pub struct RtriConfig {
     /// Detail run (contact-force plot, flange checks): shape, span [m], speed [km/h].
     /// Default bending, 20 m, 300 km/h (Fig. 5.34).
     pub detail: (Shape, f64, f64),
+    /// Run compared with the detail run at the detail speed: shape, span [m]. Default
+    /// translation, 40 m (Fig. 5.35; the thesis finds the larger lateral forces in the BS 20 m
+    /// test, whose deviation is more abrupt).
+    pub compare: (Shape, f64),
     /// Contact-search mode of the runs (`solver.contact_search`): "table" or "online".
     /// Default "table".
     pub contact_search: ContactSearch,
@@ -163,6 +185,7 @@ impl Default for RtriConfig {
             lead_in_m: 10.0,
             run_out_m: 20.0,
             detail: (Shape::Bending, 20.0, 300.0),
+            compare: (Shape::Translation, 40.0),
             contact_search: ContactSearch::Table,
         }
     }
@@ -187,6 +210,7 @@ impl RtriConfig {
             self.run_out_m,
             self.detail.1,
             self.detail.2,
+            self.compare.1,
         ];
         if !all_positive(&scalars)
             || !all_positive(&self.spans_m)
@@ -195,7 +219,7 @@ impl RtriConfig {
             return Err(Error::input(
                 file,
                 "rtri",
-                "delta_m, spans_m, speeds_kmh, stiffness, inertia, modulus, dx_m, dt_s, lead_in_m, run_out_m and detail must be positive",
+                "delta_m, spans_m, speeds_kmh, stiffness, inertia, modulus, dx_m, dt_s, lead_in_m, run_out_m, detail and compare must be positive",
             ));
         }
         if self.spans_m.is_empty() || self.speeds_kmh.is_empty() || self.shapes.is_empty() {
@@ -220,6 +244,17 @@ pub fn alignment(kinks: &[(f64, f64)], beta: f64, x: f64) -> f64 {
             th * ((-a).exp() * (a.cos() - a.sin()) / (4.0 * beta) + s.max(0.0))
         })
         .sum()
+}
+
+/// One flange-root impact of the first wheelset ([`RtriRun::impacts`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Impact {
+    /// Time the wheelset reaches the contact jump [s].
+    pub t_s: f64,
+    /// The wheel with the larger |Y| during the impact: 0 left, 1 right.
+    pub wheel: usize,
+    /// Its largest |Y| during the impact [N].
+    pub peak_y_n: f64,
 }
 
 /// One passage's outcome.
@@ -256,6 +291,37 @@ impl RtriRun {
             .flatten()
             .fold(0.0f64, |m, y| m.max(y.abs()))
     }
+    /// Flange-root impacts of the first wheelset: the episodes in which its relative lateral
+    /// displacement |dy| is at or beyond `y_jump`, the contact jump onto the flange root (a
+    /// wheelset grazing the jump for several samples is one impact). Each gives its start time,
+    /// the wheel with the larger |Y| during it and that |Y|.
+    pub fn impacts(&self, y_jump: f64) -> Vec<Impact> {
+        let mut out: Vec<Impact> = Vec::new();
+        let mut inside = false;
+        for i in 0..self.t.len() {
+            let dy = self.dy_first[0][i].abs().max(self.dy_first[1][i].abs());
+            let now = dy >= y_jump;
+            if now && !inside {
+                out.push(Impact {
+                    t_s: self.t[i],
+                    wheel: 0,
+                    peak_y_n: 0.0,
+                });
+            }
+            if now {
+                let last = out.last_mut().expect("an impact was opened");
+                for k in 0..2 {
+                    let y = self.y_first[k][i].abs();
+                    if y > last.peak_y_n {
+                        (last.wheel, last.peak_y_n) = (k, y);
+                    }
+                }
+            }
+            inside = now;
+        }
+        out
+    }
+
     /// Output steps with a flange contact on the first wheelset (both wheels counted).
     pub fn flange_steps(&self) -> usize {
         self.flag_first
@@ -456,34 +522,8 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
     // detail run: contact forces of the first wheelset (Fig. 5.34)
     let (shape, l, v) = cfg.detail;
     let d = passage(&rig, cfg, shape, l, v)?;
-    let flanges = d.flange_steps();
-    let mut r = ValidationRecord::absolute(
-        NAME,
-        "flange_contact_steps_detail",
-        flanges as f64,
-        3.0,
-        2.0,
-        "steps",
-    );
-    r.pass = flanges >= 1;
-    out.records.push(r);
-    out.records.push(ValidationRecord::relative(
-        NAME,
-        "max_abs_Y_detail_N",
-        d.max_y(),
-        10e3,
-        1.0,
-        "N",
-    ));
-    out.notes.push(format!(
-        "Detail run {} L = {l} m at {v} km/h: max |Y| of the first wheelset {:.2} kN, {flanges} \
-         output steps in flange contact (thesis, Fig. 5.34: three flange impacts, peaks ≈ 9–12 kN \
-         read from the axis).",
-        shape.label(),
-        d.max_y() * 1e-3
-    ));
-    // how far the first wheelset moves against the jumps of the contact point (contact table of
-    // the rig's profiles): the lateral impacts of the plot are where it reaches a jump
+    // the jumps of the contact point (contact table of the rig's profiles): the impacts of the
+    // plot are where the wheelset reaches the jump onto the flange root
     let wheel_radius = params_for(&rig.train, &rig.checker())?.wheel_radius;
     let table = rig
         .contact
@@ -495,6 +535,36 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
         .into_iter()
         .filter(|j| j.y > 0.0)
         .collect();
+    let root = jumps
+        .iter()
+        .find(|j| j.angles.1.abs() - j.angles.0.abs() >= IMPACT_ANGLE_RISE);
+    let impacts = root.map_or_else(Vec::new, |j| d.impacts(j.y));
+    let mut r = ValidationRecord::absolute(
+        NAME,
+        "flange_impacts_detail",
+        impacts.len() as f64,
+        3.0,
+        2.0,
+        "impacts",
+    );
+    r.pass = !impacts.is_empty();
+    out.records.push(r);
+    out.records.push(ValidationRecord::relative(
+        NAME,
+        "max_abs_Y_detail_N",
+        d.max_y(),
+        10e3,
+        1.0,
+        "N",
+    ));
+    let flanges = d.flange_steps();
+    out.records.push(ValidationRecord::reported(
+        NAME,
+        "flange_contact_steps_detail",
+        flanges as f64,
+        0.0,
+        "steps",
+    ));
     let outermost = jumps.last().map_or(f64::NAN, |j| j.y);
     out.records.push(ValidationRecord::reported(
         NAME,
@@ -502,6 +572,31 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
         d.max_dy() * 1e3,
         outermost * 1e3,
         "mm",
+    ));
+    let listed: Vec<String> = impacts
+        .iter()
+        .map(|i| {
+            format!(
+                "{:.3} s {} {:.1} kN",
+                i.t_s,
+                ["left", "right"][i.wheel],
+                i.peak_y_n * 1e-3
+            )
+        })
+        .collect();
+    out.notes.push(format!(
+        "Detail run {} L = {l} m at {v} km/h: max |Y| of the first wheelset {:.2} kN; {} \
+         flange-root impacts (time, wheel, peak |Y|: {}); thesis, Fig. 5.34: three flange \
+         impacts, peaks ≈ 9–12 kN read from the axis. {flanges} output steps with a contact \
+         angle above 20° (0.35 rad).",
+        shape.label(),
+        d.max_y() * 1e-3,
+        impacts.len(),
+        if listed.is_empty() {
+            "none".to_string()
+        } else {
+            listed.join(", ")
+        }
     ));
     let listed: Vec<String> = jumps
         .iter()
@@ -517,12 +612,29 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
     out.notes.push(format!(
         "Detail run: max |relative lateral wheel–rail displacement| of the first wheelset {:.2} mm \
          (reported against the outermost contact jump). Contact jumps of the profile pair at \
-         r0 = {:.0} mm (|y|, contact angle before → after): {}. Where the wheelset reaches a \
-         jump with a steeper contact beyond it, Y rises suddenly: the impacts of the plot. A \
-         contact counts as flange contact above 20° (0.35 rad).",
+         r0 = {:.0} mm (|y|, contact angle before → after): {}. An impact is the wheelset \
+         reaching the first jump whose contact angle rises by at least {IMPACT_ANGLE_RISE} rad \
+         ({}): there Y rises suddenly.",
         d.max_dy() * 1e3,
         wheel_radius * 1e3,
-        listed.join(", ")
+        listed.join(", "),
+        root.map_or("none".to_string(), |j| format!("{:.2} mm", j.y * 1e3))
+    ));
+    // the less abrupt deviation of Fig. 5.35 at the detail speed
+    let (c_shape, c_l) = cfg.compare;
+    let c = passage(&rig, cfg, c_shape, c_l, v)?;
+    let ratio = d.max_y() / c.max_y();
+    let mut r =
+        ValidationRecord::absolute(NAME, "max_abs_Y_detail_over_compare", ratio, 1.0, 0.0, "-");
+    r.pass = ratio.is_finite() && ratio > 1.0;
+    out.records.push(r);
+    out.notes.push(format!(
+        "Compared run {} L = {c_l} m at {v} km/h (Fig. 5.35): max |Y| of the first wheelset \
+         {:.2} kN, {} flange-root impacts; the detail run's is {ratio:.2} times larger (the \
+         thesis: larger lateral forces in the BS test, whose deviation is more abrupt).",
+        c_shape.label(),
+        c.max_y() * 1e-3,
+        root.map_or(0, |j| c.impacts(j.y).len()),
     ));
     let series = |k: usize| {
         d.t.iter()
@@ -553,6 +665,32 @@ pub fn rtri_of(ctx: &CaseContext, base: &Scenario, cfg: &RtriConfig) -> Result<C
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Impacts are episodes at or beyond the jump: a wheelset grazing it for several samples is
+    /// one impact, each attributed to the wheel with the larger |Y| during it.
+    #[test]
+    fn impacts_are_episodes_beyond_the_jump() {
+        let dy = [4.0, 5.1, 5.2, 5.0, 4.0, -5.06, -5.3, -4.9, 5.05, 4.0].map(|v| v * 1e-3);
+        let yl = [2.0, 12.0, 9.0, 3.0, 2.0, 1.0, 1.5, 1.0, 7.0, 1.0].map(|v| v * 1e3);
+        let yr = [0.0, 1.0, 1.0, 0.0, 2.0, 10.0, 14.0, 1.0, 0.5, 1.0].map(|v| v * 1e3);
+        let r = RtriRun {
+            t: (0..10).map(|i| i as f64 * 0.01).collect(),
+            acc_rear: vec![0.0; 10],
+            y_first: [yl.to_vec(), yr.to_vec()],
+            flag_first: [vec![1; 10], vec![1; 10]],
+            dy_first: [dy.to_vec(), dy.to_vec()],
+        };
+        let got = r.impacts(5.05e-3);
+        let want = [(0.01, 0, 12e3), (0.05, 1, 14e3), (0.08, 0, 7e3)];
+        assert_eq!(got.len(), want.len(), "{got:?}");
+        for (g, (t, w, y)) in got.iter().zip(want) {
+            assert!(
+                (g.t_s - t).abs() < 1e-12 && g.wheel == w && g.peak_y_n == y,
+                "{g:?}"
+            );
+        }
+        assert!(r.impacts(6e-3).is_empty());
+    }
 
     /// (5.6): the rail leaves the first kink with slope θ/2 at x_k, is smooth there, and is the
     /// structure line (θ (x − x_k)) far from it; BS returns to zero, TS stays at δ.

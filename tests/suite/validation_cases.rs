@@ -7,7 +7,8 @@
 //!   wavelengths within 2 % of (5.4), (5.4) within 0.5 % of the thesis' 22.754 m, the boundary
 //!   within 3 % of the thesis' 234.4 km/h, eq. (5.3) as printed within 1 % of 234.4 km/h;
 //! * rtri (reduced grid: BS, spans 10 and 40 m, 150 and 350 km/h): the carbody lateral acceleration
-//!   above the rear bogie grows with speed and is larger on the shorter span (Fig. 5.28 trends).
+//!   above the rear bogie grows with speed and is larger on the shorter span (Fig. 5.28 trends);
+//!   the detail run (BS 10 m, 350 km/h) has a flange-root impact and larger |Y| than TS 40 m.
 
 use railsafe::validate::case::parse_config;
 use railsafe::validate::hunting::HuntingConfig;
@@ -90,6 +91,11 @@ fn rtri_trends_on_a_reduced_grid() {
     assert!(get("acc_short_over_long_span_BS").pass);
     let y = get("max_abs_Y_detail_N").value;
     assert!(y.is_finite() && y > 0.0, "{y}");
+    // BS 10 m at 350 km/h: the wheelset reaches the flange-root jump once (measured: 1 impact,
+    // 18.2 kN, |dy| 5.47 mm; TS 40 m: 2.3 kN, 0.43 mm); the check is the case's own (≥ 1, and
+    // larger lateral forces than on the less abrupt TS 40 m deviation, Fig. 5.35)
+    assert!(get("flange_impacts_detail").pass);
+    assert!(get("max_abs_Y_detail_over_compare").pass);
 }
 
 /// The files under scenarios/validation/ are the built-in defaults, key for key.
