@@ -130,6 +130,10 @@ impl Default for Bearings {
     }
 }
 
+/// EI_eff/EI of the thesis' piers, "adopted in all calculations" (§6.4.3: the minimum over the
+/// four return periods, set by T = 310 years).
+pub const THESIS_EI_EFF_OVER_EI: f64 = 0.43;
+
 /// Pier stiffness switch: `"elastic"` (uncracked), `{ factor = 0.43 }` (effective cracked EI as
 /// a fraction of the elastic EI, thesis §6.4.3) or `"calibrated"` (EI_eff/EI from the pier
 /// calibration of thesis §3.4.4: read from `structure.pier.calibration_file` when given, else
@@ -177,7 +181,9 @@ pub struct Pier {
     pub weight_density: f64,
     /// Beam elements per pier, –. Default 10.
     pub elements: usize,
-    /// `"elastic"` (default) or `{ factor = 0.43 }` for the cracked effective stiffness.
+    /// `{ factor = 0.43 }` (default: the cracked effective stiffness EI_eff = 0.43 EI that the
+    /// thesis adopts in all its train–structure analyses, §6.4.3), `"elastic"` (uncracked) or
+    /// `"calibrated"` (this model's own calibration, `railsafe pier calibrate`: 0.50).
     pub stiffness: PierStiffness,
     /// Reinforced-concrete section and nonlinear-analysis parameters used by `railsafe pier`
     /// (`[structure.pier.rc]`: reinforcement, materials, fibre mesh, pushover and time-history
@@ -201,7 +207,9 @@ impl Default for Pier {
             poisson: 0.2,
             weight_density: 24e3,
             elements: 10,
-            stiffness: PierStiffness::Named("elastic".into()),
+            stiffness: PierStiffness::Factor {
+                factor: THESIS_EI_EFF_OVER_EI,
+            },
             rc: crate::structure::pier::PierConfig::default(),
             calibration_file: None,
         }

@@ -12,6 +12,7 @@ use railsafe::dynamics::direct::wheel_law::{
 };
 use railsafe::dynamics::history::RunOptions;
 use railsafe::scenario::solver::{ContactSearch, TrackKind};
+use railsafe::scenario::structure::PierStiffness;
 use railsafe::scenario::Scenario;
 use std::process::Command;
 
@@ -274,12 +275,19 @@ fn cli_run_accepts_the_contact_search_mode() {
 // −26.9 %, the table's min Q 29.4 kN against 38.5 kN, one unloading during a flange-root impact,
 // where the table law's spin is 4–5 % larger than before; band 30 → 35 %). The band is that of two contact models in
 // flange-root contact: the table's one point with fixed Hertz constants against the online law's
-// points with their local curvatures, the second lobe loaded as well.
+// points with their local curvatures, the second lobe loaded as well. The comparison keeps the
+// uncracked piers it was measured with; since session 11 the default scenario has the cracked
+// EI_eff = 0.43 EI (§6.4.3), whose stronger sway gives (measured) online against table −14.8 %
+// max Q (80.4 against 94.4 kN), +91 % min Q (29.7 against 15.5 kN: the table's unloading during
+// a flange-root impact), −7.3 % max |Y|; there the test checks that the online mode runs through
+// the flange-root contact.
 #[test]
 fn online_mode_runs_earthquake_flange_root_contact() {
     let mut s = Scenario::builtin();
     s.train.cars = 1;
     s.solver.duration_s = Some(9.0);
+    let cracked = s.clone();
+    s.structure.pier.stiffness = PierStiffness::Named("elastic".into());
     let opt = RunOptions {
         offset_index: 2,
         ..Default::default()
@@ -307,6 +315,18 @@ fn online_mode_runs_earthquake_flange_root_contact() {
     for (a, b) in [(on.0, tab.0), (on.1, tab.1), (on.2, tab.2)] {
         assert!((a / b - 1.0).abs() < 0.35, "{a} vs {b}");
     }
+    let mut c = cracked;
+    c.solver.contact_search = ContactSearch::Online;
+    let r = simulate_full(&c, &opt, false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    let flange = r.history.wheels.iter().any(|w| w.contact.contains(&2));
+    println!(
+        "online, cracked piers: max Q {:.1} kN, min Q {:.1} kN, max |Y| {:.1} kN",
+        r.summary.max_Q_N * 1e-3,
+        r.summary.min_Q_N * 1e-3,
+        r.summary.max_abs_Y_N * 1e-3
+    );
+    assert!(flange, "flange contact with the default cracked piers");
 }
 
 // Two-point tread contact (`WheelContact::tread_second`): at y = 0.6 mm the S1002/UIC60 tread

@@ -6,9 +6,18 @@ use railsafe::scenario::structure::{Pier, PierStiffness};
 
 const DECK_MASS: f64 = 281e3; // kg, thesis §6.4.2
 
+/// The default pier with the uncracked (gross elastic) stiffness.
+fn elastic() -> Pier {
+    Pier {
+        stiffness: PierStiffness::Named("elastic".into()),
+        ..Pier::default()
+    }
+}
+
 #[test]
 fn stored_transverse_dimension_is_the_solved_one() {
-    let p = Pier::default();
+    // t is sized on the uncracked pier (the default scenario's piers are cracked, 0.43 EI)
+    let p = elastic();
     let t = solve_transverse_dimension(&p, DECK_MASS, 1.84).unwrap();
     println!("solved t = {t:.6} m (stored {})", p.transverse_dimension);
     // the default scenario stores t rounded to 0.1 mm
@@ -26,7 +35,7 @@ fn stored_transverse_dimension_is_the_solved_one() {
 #[test]
 fn cracked_stiffness_scales_the_frequency_by_its_square_root() {
     // Pure bending mode with unchanged mass: f ∝ √EI exactly (thesis §6.4.3, 43 % of EI).
-    let elastic = Pier::default();
+    let elastic = elastic();
     let cracked = Pier {
         stiffness: PierStiffness::Factor { factor: 0.43 },
         ..Pier::default()

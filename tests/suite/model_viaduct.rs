@@ -1,11 +1,11 @@
 //! The default viaduct (thesis §6.2): size, mass, and the pier–deck lateral frequency of
-//! 1.84 Hz ± 3 % (issue 2 §6); the first vertical frequency of one span in 6–7 Hz.
+//! 1.84 Hz ± 3 % with uncracked piers (issue 2 §6); the first vertical frequency of one span in 6–7 Hz.
 
 use railsafe::fe::{modal, AssemblyOptions};
 use railsafe::model::deck::span_vertical_frequency;
 use railsafe::model::modes::{describe, mode_energy};
 use railsafe::model::{ModelSummary, Viaduct};
-use railsafe::scenario::structure::Structure;
+use railsafe::scenario::structure::{PierStiffness, Structure};
 
 fn modes_of(s: &Structure, n: usize) -> (Vec<(String, f64)>, ModelSummary) {
     let v = Viaduct::build(s).unwrap();
@@ -23,7 +23,10 @@ fn modes_of(s: &Structure, n: usize) -> (Vec<(String, f64)>, ModelSummary) {
 
 #[test]
 fn default_viaduct_pier_deck_lateral_frequency() {
-    let (modes, summary) = modes_of(&Structure::default(), 6);
+    // the reference is the uncracked pier (the default scenario has the cracked EI_eff = 0.43 EI)
+    let mut s = Structure::default();
+    s.pier.stiffness = PierStiffness::Named("elastic".into());
+    let (modes, summary) = modes_of(&s, 6);
     println!("{}", summary.text());
     for (d, f) in &modes {
         println!("{f:8.4} Hz  {d}");
@@ -74,10 +77,10 @@ fn one_span_vertical_frequency() {
 
 #[test]
 fn cracked_piers_lower_the_lateral_frequency() {
-    use railsafe::scenario::structure::PierStiffness;
     // the full 30 spans: with few spans the abutments, through the deck's torsion, stiffen the
     // in-phase mode with a stiffness that does not scale with the pier's
     let mut s = Structure::default();
+    s.pier.stiffness = PierStiffness::Named("elastic".into());
     let (elastic, _) = modes_of(&s, 1);
     s.pier.stiffness = PierStiffness::Factor { factor: 0.43 };
     let (cracked, _) = modes_of(&s, 1);

@@ -8,6 +8,8 @@
 //!   that of the second wheelset, both relative to the lateral displacement of the track centreline
 //!   (as in Fig. 6.38: "approximately six times", §6.7.3.2); reference 6, tolerance 4 absolute (the
 //!   thesis' "several times"; different irregularity realisation and vehicle calibration).
+//!   Measured 8.2 with the default cracked piers (EI_eff = 0.43 EI, §6.4.3), 5.8 with uncracked
+//!   ones.
 //!   `carbody_to_wheelset_lateral_ground` gives the same ratio of the displacements relative to the
 //!   ground (informative only: both follow the deck's sway, so it is near 1).
 //! * `flange_contacts_no_eq`: output steps with a flange contact without earthquake; reference 0,
