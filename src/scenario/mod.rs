@@ -97,7 +97,6 @@ impl Scenario {
     /// `structure.pier.calibration_file` or computed by the pier calibration, thesis §3.4.4).
     pub fn resolve_pier_stiffness(&mut self) -> Result<()> {
         use crate::scenario::structure::PierStiffness as Switch;
-        use crate::structure::pier::PierStiffness as Option_;
         if !matches!(&self.structure.pier.stiffness, Switch::Named(n) if n == "calibrated") {
             return Ok(());
         }
@@ -111,8 +110,11 @@ impl Scenario {
             }
         }
         let cfg = crate::structure::pier::PierConfig::from_scenario(self)?;
-        let factor =
-            Option_::Calibrated.factor(&cfg, self.structure.pier.calibration_file.as_deref(), 1)?;
+        let factor = crate::structure::pier::calibrated_ratio(
+            &cfg,
+            self.structure.pier.calibration_file.as_deref(),
+            1,
+        )?;
         self.structure.pier.stiffness = Switch::Factor { factor };
         Ok(())
     }

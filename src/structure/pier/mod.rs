@@ -9,8 +9,8 @@
 //!
 //! Building blocks: [`material`] (Mander concrete, Menegotto–Pinto steel), [`fibre_section`],
 //! [`frame_element`] (displacement-based, corotational), [`model`], [`static_solver`], [`modal`],
-//! [`section_analysis`], [`annex_c`], [`sizing`], [`config`], [`stiffness_option`] (elastic /
-//! factor / calibrated, for the train–bridge model).
+//! [`section_analysis`], [`annex_c`], [`sizing`], [`config`], [`stiffness_option`] (the calibrated
+//! EI_eff/EI for the train–bridge model).
 
 pub mod annex_c;
 pub mod calibration;
@@ -31,5 +31,5 @@ pub mod time_history;
 pub use calibration::{calibrate, Calibration, GroundMotion};
 pub use config::PierConfig;
 pub use pushover::{run_pushover, CapacityCurve};
-pub use stiffness_option::PierStiffness;
+pub use stiffness_option::calibrated_ratio;
 pub use time_history::{run_time_history, Rayleigh, TimeHistory};
