@@ -450,6 +450,8 @@ fn trends(w: &mut String, g: &Grid, rows: &[Row], chart: &[ChartPoint]) {
     for &track in &g.tracks {
         let tk = track_key(track);
         let mut count: Vec<(String, usize)> = Vec::new();
+        // every criterion violated within the grid (safe zone below the top intensity), by speeds
+        let mut violated: Vec<(String, usize)> = Vec::new();
         for &v in &g.speeds_kmh {
             let pts: Vec<&ChartPoint> = chart
                 .iter()
@@ -460,6 +462,12 @@ fn trends(w: &mut String, g: &Grid, rows: &[Row], chart: &[ChartPoint]) {
                 continue;
             };
             let top = g.intensities.last().map_or(0.0, |i| i.pga_ms2());
+            for p in pts.iter().filter(|p| key(p) < top) {
+                match violated.iter_mut().find(|c| c.0 == p.criterion) {
+                    Some(c) => c.1 += 1,
+                    None => violated.push((p.criterion.clone(), 1)),
+                }
+            }
             if lo >= top {
                 continue; // nothing limits at this speed
             }
@@ -470,26 +478,33 @@ fn trends(w: &mut String, g: &Grid, rows: &[Row], chart: &[ChartPoint]) {
                 }
             }
         }
-        count.sort_by(|a, b| b.1.cmp(&a.1));
-        let list: Vec<String> = count
-            .iter()
-            .map(|(c, n)| {
-                format!(
-                    "{} ({n} of {} speeds)",
-                    Criterion::from_key(c).map_or(c.as_str(), |c| c.title()),
-                    g.speeds_kmh.len()
-                )
-            })
-            .collect();
+        let listed = |mut c: Vec<(String, usize)>| -> Vec<String> {
+            c.sort_by(|a, b| b.1.cmp(&a.1));
+            c.iter()
+                .map(|(c, n)| {
+                    format!(
+                        "{} ({n} of {} speeds)",
+                        Criterion::from_key(c).map_or(c.as_str(), |c| c.title()),
+                        g.speeds_kmh.len()
+                    )
+                })
+                .collect()
+        };
+        let (list, violated) = (listed(count), listed(violated));
         writeln!(
             w,
-            "* {}: the criteria that limit the safe zone: {} (thesis: Prud'homme for the regular \
-             operation limit; Nadal, rail roll and unloading for the alert limit).",
+            "* {}: the criteria that limit the safe zone: {}{} (thesis: Prud'homme for the \
+             regular operation limit; Nadal, rail roll and unloading for the alert limit).",
             track_title(track),
             if list.is_empty() {
                 "none (safe everywhere)".to_string()
             } else {
                 list.join(", ")
+            },
+            if violated.len() > 1 {
+                format!("; violated within the grid: {}", violated.join(", "))
+            } else {
+                String::new()
             }
         )
         .ok();
