@@ -151,6 +151,11 @@ pub enum PierStiffness {
 }
 
 impl PierStiffness {
+    /// The uncracked gross section (`"elastic"`).
+    pub fn elastic() -> Self {
+        PierStiffness::Named("elastic".into())
+    }
+
     /// Multiplier on the elastic flexural stiffness.
     pub fn factor(&self) -> f64 {
         match self {

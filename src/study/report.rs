@@ -501,7 +501,7 @@ fn trends(w: &mut String, g: &Grid, rows: &[Row], chart: &[ChartPoint]) {
             } else {
                 list.join(", ")
             },
-            if violated.len() > 1 {
+            if violated != list {
                 format!("; violated within the grid: {}", violated.join(", "))
             } else {
                 String::new()

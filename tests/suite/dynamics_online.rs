@@ -287,12 +287,12 @@ fn online_mode_runs_earthquake_flange_root_contact() {
     s.train.cars = 1;
     s.solver.duration_s = Some(9.0);
     let cracked = s.clone();
-    s.structure.pier.stiffness = PierStiffness::Named("elastic".into());
+    s.structure.pier.stiffness = PierStiffness::elastic();
     let opt = RunOptions {
         offset_index: 2,
         ..Default::default()
     };
-    let peaks = |mode| {
+    let peaks = |s: &Scenario, mode| {
         let mut s = s.clone();
         s.solver.contact_search = mode;
         let r = simulate_full(&s, &opt, false).unwrap();
@@ -309,24 +309,18 @@ fn online_mode_runs_earthquake_flange_root_contact() {
             flange,
         )
     };
-    let (on, tab) = (peaks(ContactSearch::Online), peaks(ContactSearch::Table));
+    let (on, tab) = (
+        peaks(&s, ContactSearch::Online),
+        peaks(&s, ContactSearch::Table),
+    );
     println!("online {on:?}\ntable  {tab:?}");
     assert!(on.3 && tab.3, "flange contact in both modes");
     for (a, b) in [(on.0, tab.0), (on.1, tab.1), (on.2, tab.2)] {
         assert!((a / b - 1.0).abs() < 0.35, "{a} vs {b}");
     }
-    let mut c = cracked;
-    c.solver.contact_search = ContactSearch::Online;
-    let r = simulate_full(&c, &opt, false).unwrap();
-    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
-    let flange = r.history.wheels.iter().any(|w| w.contact.contains(&2));
-    println!(
-        "online, cracked piers: max Q {:.1} kN, min Q {:.1} kN, max |Y| {:.1} kN",
-        r.summary.max_Q_N * 1e-3,
-        r.summary.min_Q_N * 1e-3,
-        r.summary.max_abs_Y_N * 1e-3
-    );
-    assert!(flange, "flange contact with the default cracked piers");
+    let c = peaks(&cracked, ContactSearch::Online);
+    println!("online, cracked piers {c:?}");
+    assert!(c.3, "flange contact with the default cracked piers");
 }
 
 // Two-point tread contact (`WheelContact::tread_second`): at y = 0.6 mm the S1002/UIC60 tread

@@ -9,7 +9,7 @@ const DECK_MASS: f64 = 281e3; // kg, thesis §6.4.2
 /// The default pier with the uncracked (gross elastic) stiffness.
 fn elastic() -> Pier {
     Pier {
-        stiffness: PierStiffness::Named("elastic".into()),
+        stiffness: PierStiffness::elastic(),
         ..Pier::default()
     }
 }

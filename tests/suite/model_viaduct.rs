@@ -25,7 +25,7 @@ fn modes_of(s: &Structure, n: usize) -> (Vec<(String, f64)>, ModelSummary) {
 fn default_viaduct_pier_deck_lateral_frequency() {
     // the reference is the uncracked pier (the default scenario has the cracked EI_eff = 0.43 EI)
     let mut s = Structure::default();
-    s.pier.stiffness = PierStiffness::Named("elastic".into());
+    s.pier.stiffness = PierStiffness::elastic();
     let (modes, summary) = modes_of(&s, 6);
     println!("{}", summary.text());
     for (d, f) in &modes {
@@ -80,7 +80,7 @@ fn cracked_piers_lower_the_lateral_frequency() {
     // the full 30 spans: with few spans the abutments, through the deck's torsion, stiffen the
     // in-phase mode with a stiffness that does not scale with the pier's
     let mut s = Structure::default();
-    s.pier.stiffness = PierStiffness::Named("elastic".into());
+    s.pier.stiffness = PierStiffness::elastic();
     let (elastic, _) = modes_of(&s, 1);
     s.pier.stiffness = PierStiffness::Factor { factor: 0.43 };
     let (cracked, _) = modes_of(&s, 1);
