@@ -112,12 +112,13 @@ pub fn run(a: Args) -> Result<()> {
         s.max_abs_Y_N * 1e-3
     );
     println!("wrote {}", a.out.display());
-    match &s.failure {
-        Some(m) => Err(Error::numerical(
-            s.simulated_time_s,
-            "railsafe run",
+    match &s.failure_at {
+        Some(f) => Err(Error::numerical(
+            f.time_s,
+            f.location.clone(),
             format!(
-                "{m}; results up to the failure written to {}",
+                "{}; results up to the failure written to {}",
+                f.message,
                 a.out.display()
             ),
         )),

@@ -97,7 +97,9 @@ impl Row {
     /// The row of a run whose simulation failed numerically at `time_s` in `location`: unsafe
     /// for every criterion, factors NaN, `failed` = [`NUMERICAL_FAILURE`].
     pub fn numerical_failure(key: &RunKey, time_s: f64, location: &str) -> Row {
+        // CSV-safe: "rail under car 1, wheel 3R" → "rail under car 1 wheel 3R"
         let clean: String = location
+            .replace(", ", " ")
             .chars()
             .map(|c| if c == ',' || c == '\n' { ' ' } else { c })
             .collect();

@@ -47,6 +47,38 @@ fn assert_same(a: &RunHistory, b: &RunHistory, what: &str) {
     }
 }
 
+// A numerical failure names the wheel (or the rail under it) and the time of the failed step,
+// alone and in a batch alike (a study's runs.csv then says where the run stopped; until session
+// 12 it said only "direct method", at the last recorded time). One Newton iteration per step
+// (convergence also asks for a last correction far below the first) with no cut-back fails the
+// first step of every realisation.
+#[test]
+fn a_numerical_failure_names_its_wheel_and_time_alone_and_in_a_batch() {
+    let mut s = short();
+    s.solver.max_iterations = 1;
+    s.solver.max_cutbacks = 0;
+    let opts = [options(350.0, 0, 0), options(300.0, 2, 1)];
+    let batch = simulate_lockstep(&s, &opts, None).unwrap();
+    for (o, h) in opts.iter().zip(batch.histories) {
+        let fields = |e: railsafe::Error| match e {
+            railsafe::Error::Numerical {
+                time_s,
+                location,
+                message,
+            } => (time_s, location, message),
+            e => panic!("not a numerical failure: {e}"),
+        };
+        let (t, loc, msg) = fields(simulate(&s, o, false).unwrap_err());
+        assert!(
+            (t - s.solver.dt).abs() < 1e-12,
+            "the first step fails: t = {t}"
+        );
+        assert!(loc.contains("wheel") && loc != "direct method", "{loc}");
+        assert!(msg.contains("Newton did not converge"), "{msg}");
+        assert_eq!(fields(h.unwrap_err()), (t, loc, msg), "batch = alone");
+    }
+}
+
 #[test]
 fn lockstep_batch_equals_independent_runs() {
     let s = short();

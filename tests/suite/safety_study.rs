@@ -368,7 +368,7 @@ fn numerical_failures_are_unsafe_runs_not_a_stopped_study() {
         .all(|r| !r.safe && r.values[0].is_nan() && r.worst_t_s == 1.25));
     // the row survives the file round trip and counts against every criterion in the chart
     let text = std::fs::read_to_string(dir.path().join("runs.csv")).unwrap();
-    assert!(text.contains(",NaN,") && text.contains("w1.2L  contact"));
+    assert!(text.contains(",NaN,") && text.contains("w1.2L contact"));
     for p in o
         .chart
         .iter()

@@ -19,7 +19,7 @@ use super::flexibility::{dense_flexibility, FlexCache, FlexPool};
 use super::setup::{build_model, passage_of, Earthquake};
 use super::simulate::{
     coupling_of, external_load, flex_key, forces_at_rest, history_or_failure, law_data, law_inputs,
-    new_history, record_wheels, start_state, step_count,
+    new_history, record_wheels, start_state, step_count, RunFailure,
 };
 use super::stepper::{load_terms, CoupledStep, DynState, Stepper};
 use super::wheel_law::LawData;
@@ -67,7 +67,7 @@ struct Member<'a> {
     fallback: Option<Stepper>,
     /// Whether this step's lockstep attempt failed (the realisation then leaves the batch).
     failed: bool,
-    failure: Option<String>,
+    failure: Option<RunFailure>,
     timers: StageTimers,
 }
 
@@ -253,7 +253,7 @@ pub fn simulate_lockstep(
                     std::mem::swap(&mut stepper.state, &mut m.state);
                     m.fallback = Some(stepper);
                 }
-                Err(e) => m.failure = Some(e.to_string()),
+                Err(e) => m.failure = Some(RunFailure::of(e, m.state.t)),
             }
         });
         for m in slots.iter_mut().flatten() {
@@ -308,12 +308,13 @@ fn add_timers(to: &mut StageTimers, t: &StageTimers) {
 
 /// One step of a realisation on `stepper` (the fallback holding its state); the failure message,
 /// if any.
-fn step_alone(s: &mut Stepper, m: &mut Member) -> Option<String> {
+fn step_alone(s: &mut Stepper, m: &mut Member) -> Option<RunFailure> {
     let (g, eq) = (&m.gravity, m.earthquake.as_ref());
     let mut load = |t: f64, f: &mut [f64]| external_load(g, eq, t, f);
+    let t = s.state.t;
     s.step(&mut m.coupling, &m.law, &mut load)
         .err()
-        .map(|e| e.to_string())
+        .map(|e| RunFailure::of(e, t))
 }
 
 /// One full step of the realisations `ms` of a chunk, their structure solves together.

@@ -56,6 +56,10 @@ pub struct RunSummary {
     pub factor_mean_path: Option<f64>,
     /// Numerical failure message when the run stopped early.
     pub failure: Option<String>,
+    /// The same failure with its time and location ([`RunFailure`]; not in `summary.json`,
+    /// whose `failure` text contains both).
+    #[serde(skip)]
+    pub failure_at: Option<RunFailure>,
     /// Contact-search mode of the run ("table" or "online", `solver.contact_search`).
     pub contact_search: String,
     /// Online mode: contact searches that lost convergence during the run (each failed its Newton
@@ -100,21 +104,58 @@ pub fn simulate(scenario: &Scenario, options: &RunOptions, progress: bool) -> Re
 
 /// The histories of a finished run, or its numerical failure as an error.
 fn history_or_error(run: DirectRun) -> Result<RunHistory> {
-    history_or_failure(run.history, run.summary.failure)
+    history_or_failure(run.history, run.summary.failure_at)
 }
 
-/// The histories, or the run's numerical failure (at the last recorded time) as an error.
+/// The histories, or the run's numerical failure (with its own time and location) as an error.
 pub(super) fn history_or_failure(
     history: RunHistory,
-    failure: Option<String>,
+    failure: Option<RunFailure>,
 ) -> Result<RunHistory> {
     match failure {
-        Some(msg) => Err(Error::numerical(
-            history.t.last().copied().unwrap_or(0.0),
-            "direct method",
-            msg,
-        )),
+        Some(f) => Err(f.into_error()),
         None => Ok(history),
+    }
+}
+
+/// Why and where a run stopped: the fields of [`Error::Numerical`] (time, location such as
+/// "rail under car 1, wheel 3R", message), kept so that a study row or the CLI names the wheel
+/// and the time of the failure rather than only the method.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunFailure {
+    /// Time of the failed step [s].
+    pub time_s: f64,
+    /// Where (wheel, rail under a wheel, structure, …).
+    pub location: String,
+    /// What failed.
+    pub message: String,
+}
+
+impl RunFailure {
+    /// The failure of a run stopped by `e` at simulated time `t` [s] (the time of a
+    /// non-numerical error, which has none of its own).
+    pub fn of(e: Error, t: f64) -> Self {
+        match e {
+            Error::Numerical {
+                time_s,
+                location,
+                message,
+            } => RunFailure {
+                time_s,
+                location,
+                message,
+            },
+            other => RunFailure {
+                time_s: t,
+                location: "direct method".into(),
+                message: other.to_string(),
+            },
+        }
+    }
+
+    /// As an [`Error::Numerical`].
+    pub fn into_error(self) -> Error {
+        Error::numerical(self.time_s, self.location, self.message)
     }
 }
 
@@ -580,7 +621,7 @@ pub fn simulate_passage_with(
     let t_loop = Instant::now();
     for k in 1..=n_steps {
         if let Err(e) = stepper.step(&mut coupling, &law, &mut load) {
-            failure = Some(e.to_string());
+            failure = Some(RunFailure::of(e, stepper.state.t));
             break;
         }
         if k as usize % sol.output_every == 0 || k == n_steps {
@@ -651,7 +692,8 @@ pub fn simulate_passage_with(
         flexibility_solves: stepper.counters.flexibility_solves,
         factor_nnz,
         factor_mean_path,
-        failure,
+        failure: failure.as_ref().map(|f| f.clone().into_error().to_string()),
+        failure_at: failure,
         contact_search: match sol.contact_search {
             ContactSearch::Table => "table".into(),
             ContactSearch::Online => "online".into(),
