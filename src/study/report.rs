@@ -544,7 +544,12 @@ fn trends(w: &mut String, g: &Grid, rows: &[Row], chart: &[ChartPoint]) {
                 .iter()
                 .any(|f| f == super::runs_csv::NUMERICAL_FAILURE)
         })
-        .map(|r| format!("`{}`", r.key))
+        .map(|r| {
+            format!(
+                "`{}` (t = {:.4} s, {})",
+                r.key, r.worst_t_s, r.worst_location
+            )
+        })
         .collect();
     if !failed.is_empty() {
         writeln!(

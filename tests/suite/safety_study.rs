@@ -378,6 +378,8 @@ fn numerical_failures_are_unsafe_runs_not_a_stopped_study() {
     }
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(report.contains("3 run(s) failed numerically"));
+    // each with where and when it stopped
+    assert!(report.contains("(t = 1.2500 s, w1.2L contact)"), "{report}");
     // an input error still stops the study
     struct Bad;
     impl RunEngine for Bad {
