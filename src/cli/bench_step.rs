@@ -118,11 +118,7 @@ pub fn run(a: StepArgs) -> Result<()> {
         std::fs::write(p, t).map_err(|e| Error::io(p, e))?;
     }
     if let Some(f) = &run.summary.failure {
-        return Err(Error::numerical(
-            run.summary.simulated_time_s,
-            "bench step",
-            f.clone(),
-        ));
+        return Err(f.in_context("bench step"));
     }
     Ok(())
 }

@@ -112,7 +112,7 @@ pub fn run(a: Args) -> Result<()> {
         s.max_abs_Y_N * 1e-3
     );
     println!("wrote {}", a.out.display());
-    match &s.failure_at {
+    match &s.failure {
         Some(f) => Err(Error::numerical(
             f.time_s,
             f.location.clone(),

@@ -405,11 +405,10 @@ pub fn passage(
     });
     let run: DirectRun = simulate_passage(&s, &opt, p, wall, false)?;
     if let Some(f) = &run.summary.failure {
-        return Err(Error::numerical(
-            run.summary.simulated_time_s,
-            format!("rtri {} L = {l} m, {speed_kmh} km/h", shape.label()),
-            f.clone(),
-        ));
+        return Err(f.in_context(&format!(
+            "rtri {} L = {l} m, {speed_kmh} km/h",
+            shape.label()
+        )));
     }
     let ch = |name: &str| {
         run.channels

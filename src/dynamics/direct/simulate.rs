@@ -54,12 +54,9 @@ pub struct RunSummary {
     /// Mean elimination-tree path length from the coupled equations at the end of the run (cost of
     /// a sparse-right-hand-side solve, in factor columns; None for a supernodal factor).
     pub factor_mean_path: Option<f64>,
-    /// Numerical failure message when the run stopped early.
-    pub failure: Option<String>,
-    /// The same failure with its time and location ([`RunFailure`]; not in `summary.json`,
-    /// whose `failure` text contains both).
-    #[serde(skip)]
-    pub failure_at: Option<RunFailure>,
+    /// Numerical failure when the run stopped early: time, location and message (in
+    /// `summary.json` as the error's text).
+    pub failure: Option<RunFailure>,
     /// Contact-search mode of the run ("table" or "online", `solver.contact_search`).
     pub contact_search: String,
     /// Online mode: contact searches that lost convergence during the run (each failed its Newton
@@ -104,7 +101,7 @@ pub fn simulate(scenario: &Scenario, options: &RunOptions, progress: bool) -> Re
 
 /// The histories of a finished run, or its numerical failure as an error.
 fn history_or_error(run: DirectRun) -> Result<RunHistory> {
-    history_or_failure(run.history, run.summary.failure_at)
+    history_or_failure(run.history, run.summary.failure)
 }
 
 /// The histories, or the run's numerical failure (with its own time and location) as an error.
@@ -156,6 +153,29 @@ impl RunFailure {
     /// As an [`Error::Numerical`].
     pub fn into_error(self) -> Error {
         Error::numerical(self.time_s, self.location, self.message)
+    }
+
+    /// As an [`Error::Numerical`] whose location is prefixed with `context` (which of several
+    /// runs failed).
+    pub fn in_context(&self, context: &str) -> Error {
+        Error::numerical(
+            self.time_s,
+            format!("{context}: {}", self.location),
+            self.message.clone(),
+        )
+    }
+}
+
+impl std::fmt::Display for RunFailure {
+    /// The text of the [`Error::Numerical`] it stands for.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.clone().into_error())
+    }
+}
+
+impl Serialize for RunFailure {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.collect_str(self)
     }
 }
 
@@ -692,8 +712,7 @@ pub fn simulate_passage_with(
         flexibility_solves: stepper.counters.flexibility_solves,
         factor_nnz,
         factor_mean_path,
-        failure: failure.as_ref().map(|f| f.clone().into_error().to_string()),
-        failure_at: failure,
+        failure,
         contact_search: match sol.contact_search {
             ContactSearch::Table => "table".into(),
             ContactSearch::Online => "online".into(),

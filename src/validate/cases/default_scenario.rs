@@ -144,11 +144,7 @@ pub fn default_scenario_of(scenario: &Scenario, cars: usize) -> Result<Vec<Valid
     }
     for (name, run) in [("no_eq", &no_eq), ("eq", &eq), ("200 km/h", &slow)] {
         if let Some(f) = &run.summary.failure {
-            return Err(crate::Error::numerical(
-                run.summary.simulated_time_s,
-                format!("default scenario ({name})"),
-                f.clone(),
-            ));
+            return Err(f.in_context(&format!("default scenario ({name})")));
         }
     }
     Ok(out)
