@@ -67,6 +67,13 @@ pub struct SolverConfig {
     pub table_half_range_m: f64,
     /// Lateral step of the contact lookup table [m]; default 0.0001.
     pub table_step_m: f64,
+    /// Elastic approach of the contact lookup table [m]: each row's contact angle and rolling
+    /// radius are averaged over the interpenetration of the wheel lowered by this much from its
+    /// rigid pose (`contact::geometry::interpenetration`), so that the load passes between
+    /// separate lobes of the profiles (tread and flange root) instead of jumping with the rigid
+    /// point; 0 = the rigid table of Appendix A. Default (key absent): the Hertz approach of the
+    /// car's static wheel load with the table's Hertz constants (0.071 mm for the default car).
+    pub table_elastic_approach_m: Option<f64>,
     /// Output every `output_every` steps to `timeseries.csv`; default 1.
     pub output_every: usize,
     /// Distance [m] of the leading wheelset before the viaduct's first abutment at the start of a
@@ -105,6 +112,7 @@ impl Default for SolverConfig {
             creep_tangent: CreepTangent::Consistent,
             table_half_range_m: 0.012,
             table_step_m: 1e-4,
+            table_elastic_approach_m: None,
             output_every: 1,
             lead_in_m: 8.0,
             run_out_m: 5.0,
@@ -139,6 +147,14 @@ impl SolverConfig {
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return bad(k, format!("{v}: expected a number ≥ 0"));
+            }
+        }
+        if let Some(a) = self.table_elastic_approach_m {
+            if !(a.is_finite() && a >= 0.0) {
+                return bad(
+                    "table_elastic_approach_m",
+                    format!("{a}: expected an approach ≥ 0 m (0 = rigid table)"),
+                );
             }
         }
         if let Some(d) = self.duration_s {

@@ -170,3 +170,73 @@ fn geometry_follows_the_vehicle_wheel_radius() {
         "{e}"
     );
 }
+
+/// Right-wheel contact angles of a table's rows [rad].
+fn right_angles(t: &ContactTable) -> Vec<f64> {
+    (0..t.n_y)
+        .map(|i| t.row(0, i)[Field::RightAngle as usize])
+        .collect()
+}
+
+// The interpenetration-averaged table (`[solver] table_elastic_approach_m`). References: the
+// rigid table itself (Appendix A), which the average must equal at zero approach (exactly) and
+// approach as δ → 0 (1e-7 m: within 2e-3 rad, the sampling of a 0.1 mm wide patch, on every row
+// whose rigid point does not jump next to it); and the physics of the S1002/UIC60 tread →
+// flange-root jump (rigid: 0.127 → 0.306 rad between two rows near 5.05 mm): at the static
+// approach of a 55 kN wheel (0.07 mm) both lobes are compressed over ≈ 0.7 mm of lateral travel,
+// so between 3 and 5.8 mm the angle turns monotonically and by less than half the rigid jump per
+// 0.1 mm row (measured: 0.072 rad against 0.179).
+#[test]
+fn elastic_table_turns_the_contact_through_the_flange_root_jump() {
+    let s = setup();
+    let set = SearchSettings::default();
+    let (lo, hi, dy) = (-8e-3, 8e-3, 1e-4);
+    let rigid = ContactTable::build(&s, lo, hi, dy, &[], &set).unwrap();
+    let zero = ContactTable::build_elastic(&s, (lo, hi), dy, &set, 0.0).unwrap();
+    assert_eq!(zero.data, rigid.data);
+    let (r, tiny) = (
+        right_angles(&rigid),
+        right_angles(&ContactTable::build_elastic(&s, (lo, hi), dy, &set, 1e-7).unwrap()),
+    );
+    let mut checked = 0;
+    for i in 1..r.len() - 1 {
+        if (r[i] - r[i - 1]).abs() < 0.02 && (r[i + 1] - r[i]).abs() < 0.02 {
+            assert!(
+                (tiny[i] - r[i]).abs() < 2e-3,
+                "y = {:.2} mm: {} vs rigid {}",
+                rigid.y_at(i) * 1e3,
+                tiny[i],
+                r[i]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "{checked}");
+    let el = right_angles(&ContactTable::build_elastic(&s, (lo, hi), dy, &set, 7e-5).unwrap());
+    let ys: Vec<f64> = (0..rigid.n_y).map(|i| rigid.y_at(i)).collect();
+    let rows = |a: f64, b: f64| -> Vec<usize> {
+        (0..ys.len())
+            .filter(|&i| ys[i] >= a - 1e-9 && ys[i] <= b + 1e-9)
+            .collect()
+    };
+    let rigid_jump = rows(4.5e-3, 5.5e-3)
+        .into_iter()
+        .map(|i| r[i + 1] - r[i])
+        .fold(0.0f64, f64::max);
+    assert!(rigid_jump > 0.15, "rigid jump {rigid_jump}");
+    let mut steepest = 0.0f64;
+    for i in rows(3e-3, 5.8e-3) {
+        let d = el[i + 1] - el[i];
+        assert!(
+            d >= 0.0,
+            "y = {:.2} mm: the angle turns back ({d})",
+            ys[i] * 1e3
+        );
+        steepest = steepest.max(d);
+    }
+    println!("largest change per row: rigid {rigid_jump:.3} rad, elastic {steepest:.3} rad");
+    assert!(steepest < 0.5 * rigid_jump, "{steepest}");
+    // between the lobes the resultant lies between their rigid angles
+    let mid = rows(5.0e-3, 5.0e-3)[0];
+    assert!(el[mid] > 0.13 && el[mid] < 0.30, "{}", el[mid]);
+}

@@ -182,3 +182,18 @@ fn geometry_mode_must_repeat_the_solver_contact_search() {
         Scenario::parse(ok, "ok.toml").unwrap();
     }
 }
+
+// `[solver] table_elastic_approach_m`: absent = the static wheel load's Hertz approach, 0 = the
+// rigid table, a negative or non-finite approach is refused with the key named.
+#[test]
+fn table_elastic_approach_must_be_a_non_negative_length() {
+    assert_names(
+        "[solver]\ntable_elastic_approach_m = -1e-4\n",
+        "solver.table_elastic_approach_m",
+        None,
+        "expected an approach ≥ 0 m",
+    );
+    for ok in ["", "[solver]\ntable_elastic_approach_m = 0.0\n"] {
+        Scenario::parse(ok, "ok.toml").unwrap();
+    }
+}

@@ -24,7 +24,8 @@ pub enum SearchMode {
     Online,
     /// Interpolated rigid-wheelset lookup table (Appendix A), built once per run (fast): one
     /// contact point per wheel, fixed Hertz curvatures (`[solver] rail_crown_radius_m`, wheel
-    /// radius).
+    /// radius); contact angle and rolling radius averaged over the interpenetration at the static
+    /// elastic approach (`[solver] table_elastic_approach_m`).
     Table,
 }
 
@@ -141,13 +142,23 @@ impl ContactGeometryConfig {
     /// Rigid-wheelset lookup table of this geometry for y ∈ [−half_range, half_range] [m] with
     /// step `step` [m], no yaw (Appendix A).
     pub fn table(&self, half_range: f64, step: f64) -> Result<super::table::ContactTable> {
-        super::table::ContactTable::build(
+        self.table_elastic(half_range, step, 0.0)
+    }
+
+    /// [`Self::table`] with contact angles and rolling radii averaged over the interpenetration
+    /// at the elastic approach `approach` [m] ([`super::table::ContactTable::build_elastic`]).
+    pub fn table_elastic(
+        &self,
+        half_range: f64,
+        step: f64,
+        approach: f64,
+    ) -> Result<super::table::ContactTable> {
+        super::table::ContactTable::build_elastic(
             &self.setup()?,
-            -half_range,
-            half_range,
+            (-half_range, half_range),
             step,
-            &[],
             &self.search_settings(),
+            approach,
         )
     }
 

@@ -24,6 +24,7 @@ pub mod search;
 // Rigid wheelset, lookup table, sweeps, conicity, scenario section.
 pub mod config;
 pub mod conicity;
+pub mod interpenetration;
 pub mod sweep;
 pub mod table;
 pub mod wheelset;

@@ -7,7 +7,13 @@
 //! `row·FIELDS + field`, fields in the order of [`Field`]. Grid: y_i = y0 + i·dy,
 //! ψ_j = yaw0 + j·dyaw (n_yaw = 1 without yaw). SI units (m, rad). Interpolation is linear in y
 //! and in ψ; [`ContactTable::data_f32`] gives the same layout in f32.
+//!
+//! [`ContactTable::build_elastic`] keeps the rigid rows but replaces each wheel's contact angle
+//! and rolling radius by their average over the interpenetration at an elastic approach
+//! ([`super::interpenetration`]), which removes the rigid point's jumps between separate lobes.
 
+use super::interpenetration::interpenetration_average;
+use super::pose::PoseTrig;
 use super::profile::{Profile, WheelPart};
 use super::search::{SearchSettings, SearchWorkspace, WarmStart};
 use super::wheelset::{equilibrium, Side, TrackSetup};
@@ -76,6 +82,32 @@ impl ContactTable {
         yaws: &[f64],
         set: &SearchSettings,
     ) -> Result<Self> {
+        Self::build_rows(setup, (y_min, y_max, dy), yaws, set, 0.0)
+    }
+
+    /// The zero-yaw table of [`ContactTable::build`] for y ∈ [y_min, y_max] with step dy, each
+    /// wheel's contact angle and rolling radius averaged over the interpenetration of the wheel
+    /// lowered by `approach` [m] from the rigid pose ([`interpenetration_average`]); `approach` =
+    /// 0 gives the rigid table.
+    pub fn build_elastic(
+        setup: &TrackSetup,
+        (y_min, y_max): (f64, f64),
+        dy: f64,
+        set: &SearchSettings,
+        approach: f64,
+    ) -> Result<Self> {
+        Self::build_rows(setup, (y_min, y_max, dy), &[], set, approach)
+    }
+
+    /// Rows on the lateral grid `(y_min, y_max, dy)` and the yaw values `yaws` at the elastic
+    /// `approach` (0: rigid).
+    fn build_rows(
+        setup: &TrackSetup,
+        (y_min, y_max, dy): (f64, f64, f64),
+        yaws: &[f64],
+        set: &SearchSettings,
+        approach: f64,
+    ) -> Result<Self> {
         if !(dy > 0.0 && y_max >= y_min && y_min.is_finite() && y_max.is_finite()) {
             return Err(Error::input(
                 "<table>",
@@ -123,6 +155,13 @@ impl ContactTable {
                         row[base + 1] = p.s_wheel;
                         row[base + 2] = p.contact_angle;
                         row[base + 3] = p.rolling_radius;
+                        let pose = PoseTrig::new(&setup.wheel_pose(side, y, e.z, e.roll, yaw));
+                        if let Some((angle, radius)) =
+                            interpenetration_average(&setup.rail, &setup.wheel, &pose, approach)
+                        {
+                            row[base + 2] = angle;
+                            row[base + 3] = radius;
+                        }
                     }
                     i += dir;
                 }

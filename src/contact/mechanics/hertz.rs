@@ -142,6 +142,16 @@ impl HertzConstants {
         (self.k_h * delta * s, 1.5 * self.k_h * s)
     }
 
+    /// Normal approach δ = (F_n / K_h)^{2/3} [m] under the normal force `fn_` [N] (eq. 4.39
+    /// inverted); 0 for F_n ≤ 0.
+    pub fn approach(&self, fn_: f64) -> f64 {
+        if fn_ > 0.0 {
+            (fn_ / self.k_h).powf(2.0 / 3.0)
+        } else {
+            0.0
+        }
+    }
+
     /// Contact ellipse for normal force `fn_` [N] (eq. 4.37); zero size for F_n ≤ 0.
     pub fn patch(&self, fn_: f64) -> HertzPatch {
         if fn_ <= 0.0 {

@@ -117,7 +117,7 @@ pub fn simulate_lockstep(
     // assembled once
     let model = build_model(scenario)?;
     let p0 = passage_of(scenario, first, &model)?;
-    let (table, hertz) = law_inputs(scenario, p0.params.wheel_radius)?;
+    let (table, hertz) = law_inputs(scenario, &p0.params)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
     let sys: LinearSystem = p0.sys.clone();
     let n = sys.n();

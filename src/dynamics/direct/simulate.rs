@@ -13,7 +13,7 @@ use crate::contact::mechanics::hertz::HertzConstants;
 use crate::dynamics::hht::StageTimers;
 use crate::dynamics::history::{RunEngine, RunHistory, RunOptions, WheelHistory};
 use crate::fe::Dof;
-use crate::model::vehicle::Side;
+use crate::model::vehicle::{Side, VehicleParams};
 use crate::scenario::solver::ContactSearch;
 use crate::scenario::Scenario;
 use crate::{Error, Result};
@@ -210,17 +210,18 @@ impl RunEngine for DirectMethod {
     }
 }
 
-/// Builds the contact table and law constants of the scenario.
+/// Builds the contact table and law constants of the scenario for the car `params` (wheel
+/// radius; static wheel load for the table's default elastic approach).
 pub(super) fn law_inputs(
     scenario: &Scenario,
-    wheel_radius: f64,
+    params: &VehicleParams,
 ) -> Result<(ContactTable, HertzConstants)> {
     let sol = &scenario.solver;
+    let wheel_radius = params.wheel_radius;
     let g = scenario
         .contact
         .geometry
         .for_wheel_radius(wheel_radius, &scenario.source_name)?;
-    let table = g.table(sol.table_half_range_m, sol.table_step_m)?;
     let c = &scenario.contact.creep;
     let young = 2.0 * c.g_pa * (1.0 + c.nu);
     // A = ½(1/R_wx + 1/R_rx), B = ½(1/R_wy + 1/R_ry) (eq. 4.32): the rail is straight along x and
@@ -232,6 +233,11 @@ pub(super) fn law_inputs(
         c.nu,
         "solver.rail_crown_radius_m",
     )?;
+    // default: the Hertz approach of the static wheel load (eq. 4.39 inverted)
+    let approach = sol
+        .table_elastic_approach_m
+        .unwrap_or_else(|| hertz.approach(params.static_wheel_load()));
+    let table = g.table_elastic(sol.table_half_range_m, sol.table_step_m, approach)?;
     Ok((table, hertz))
 }
 
@@ -339,7 +345,7 @@ fn passage_equilibrium(
 /// The static equilibrium of a built passage alone: the initial state [`simulate_passage`] starts
 /// from (for checks of the start without a time integration).
 pub fn passage_statics(scenario: &Scenario, p: &Passage) -> Result<StaticState> {
-    let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
+    let (table, hertz) = law_inputs(scenario, &p.params)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
     let law = law_data(scenario, p, &table, hertz, creep.as_ref())?;
     let mut coupling = coupling_of(p);
@@ -486,7 +492,7 @@ pub fn simulate_passage_with(
     pool: Option<&FlexPool>,
 ) -> Result<DirectRun> {
     let sol = &scenario.solver;
-    let (table, hertz) = law_inputs(scenario, p.params.wheel_radius)?;
+    let (table, hertz) = law_inputs(scenario, &p.params)?;
     let creep = scenario.contact.creep.build(&scenario.source_name)?;
     let law = law_data(scenario, &p, &table, hertz, creep.as_ref())?;
     let n = p.sys.n();

@@ -8,7 +8,10 @@
 //! centre relative to this rail, wheelset yaw) and `vel = [Δẋ, Δẏ, Δż, ψ̇]`.
 //!
 //! Geometry (table mode, Appendix A): for the axle's lateral position the table gives the rigid
-//! pair's rise `R(y)`, roll `φ(y)`, contact angle `δ_s(y)` and rolling radius `r_s(y)`; the wheel
+//! pair's rise `R(y)`, roll `φ(y)`, contact angle `δ_s(y)` and rolling radius `r_s(y)` (the last
+//! two averaged over the interpenetration at the static elastic approach, `[solver]
+//! table_elastic_approach_m`, so that they turn continuously where the rigid point jumps between
+//! tread and flange root); the wheel
 //! just touches when `Δz = R + s e φ` (s = +1 left, −1 right; e = contact semi-spacing), so the
 //! vertical approach is `δ_v = R + s e φ − Δz` and the normal penetration `δ_n = δ_v cos δ_s`.
 //! Normal force `N = K_h δ_n^{3/2}` (eq. 4.39) along `n = (0, −s sin δ, cos δ)` (towards the track
