@@ -13,6 +13,7 @@
 //! normal force, which turns continuously across the jump. One lobe alone keeps its rigid angle to
 //! within its curvature over the patch.
 
+use super::concave::overlap as vertical_overlap;
 use super::pose::PoseTrig;
 use super::profile::Profile;
 
@@ -42,9 +43,10 @@ pub fn interpenetration_average(
         return None;
     }
     let (s0, s1) = wheel.y_range();
+    // the concave search's vertical overlap (−∞ off the rail), of the lowered wheel
     let overlap = |s: f64| {
-        let (y, z) = pose.trace_yz(wheel, s);
-        rail.contains(y).then(|| (z - rail.z(y) + approach, y))
+        let (v, y) = vertical_overlap(rail, wheel, pose, s);
+        v.is_finite().then_some((v + approach, y))
     };
     let nc = ((s1 - s0) / COARSE_STEP).ceil().max(1.0) as usize;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
