@@ -7,7 +7,7 @@ use super::dof::DOF_PER_NODE;
 use super::dof_map::DofMap;
 use super::model::FeModel;
 use super::rayleigh::Rayleigh;
-use super::sparse::{from_triplets, lin_comb, SpMat};
+use super::sparse::{from_triplets, lin_comb, symmetrised, SpMat};
 use crate::error::Result;
 
 /// Options of [`assemble`].
@@ -197,7 +197,10 @@ fn split(
             }
         }
     }
-    Ok((from_triplets(nf, nf, &ff)?, from_triplets(nf, np, &fp)?))
+    Ok((
+        symmetrised(from_triplets(nf, nf, &ff)?),
+        from_triplets(nf, np, &fp)?,
+    ))
 }
 
 /// Assembles M, K, C of `model` (linearised: the initial tangent of every spring and damper law).

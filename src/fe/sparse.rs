@@ -52,6 +52,51 @@ pub fn from_triplets(
         .map_err(|e| Error::Other(format!("sparse assembly failed: {e:?}")))
 }
 
+/// The symmetric part ½(A + Aᵀ) of a square matrix whose pattern is symmetric, on A's pattern.
+///
+/// Why: element matrices are symmetrised before scattering, but an entry and its transpose can
+/// still be sums of the same contributions in different orders (rigid-link terms of the vehicle:
+/// 32 of 221 324 entries of the default model's K differed by one ulp). The Cholesky reads one
+/// triangle and the fused right-hand side ([`crate::dynamics::hht::FusedMatrices`]) stores only the
+/// upper one when the matrices are exactly symmetric, so exact symmetry keeps both consistent.
+/// Pairs that are already equal are returned bit for bit (½(x + x) = x); an entry without a
+/// stored transpose is kept.
+pub fn symmetrised(a: SpMat) -> SpMat {
+    let r = a.as_ref();
+    let (cp, ri, va) = (r.symbolic().col_ptr(), r.symbolic().row_idx(), r.val());
+    let n = r.ncols();
+    if r.nrows() != n || r.symbolic().col_nnz().is_some() {
+        return a;
+    }
+    let mut vals = va.to_vec();
+    let mut changed = false;
+    for j in 0..n {
+        for p in cp[j]..cp[j + 1] {
+            let i = ri[p];
+            if i >= j {
+                continue;
+            }
+            // the transpose (j, i) in column i (rows sorted)
+            if let Ok(q) = ri[cp[i]..cp[i + 1]].binary_search(&j) {
+                let q = cp[i] + q;
+                if va[p] != va[q] {
+                    let v = 0.5 * (va[p] + va[q]);
+                    vals[p] = v;
+                    vals[q] = v;
+                    changed = true;
+                }
+            }
+        }
+    }
+    if !changed {
+        return a;
+    }
+    SparseColMat::new(
+        r.symbolic().to_owned().expect("copy of a valid pattern"),
+        vals,
+    )
+}
+
 /// alpha A + beta B for matrices of the same shape.
 pub fn lin_comb(alpha: f64, a: &SpMat, beta: f64, b: &SpMat) -> Result<SpMat> {
     let mut t = Vec::with_capacity(a.compute_nnz() + b.compute_nnz());
@@ -79,4 +124,32 @@ pub fn to_dense(a: &SpMat) -> faer::Mat<f64> {
         }
     }
     d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // An entry and its transpose that differ by one ulp become their mean in both places; pairs
+    // already equal (and the diagonal) are kept bit for bit.
+    #[test]
+    fn symmetrised_evens_out_rounding_and_keeps_equal_pairs() {
+        let x = 98000.0000000004_f64;
+        let y = f64::from_bits(x.to_bits() - 1);
+        let t = [
+            Triplet::new(0, 0, 3.0),
+            Triplet::new(0, 1, x),
+            Triplet::new(1, 0, y),
+            Triplet::new(1, 2, 0.1 + 0.2),
+            Triplet::new(2, 1, 0.1 + 0.2),
+            Triplet::new(2, 2, 7.0),
+        ];
+        let a = symmetrised(from_triplets(3, 3, &t).unwrap());
+        let at = |i: usize, j: usize| a.as_ref().get(i, j).copied().unwrap();
+        assert_eq!(at(0, 1).to_bits(), at(1, 0).to_bits());
+        assert!(at(0, 1) == x || at(0, 1) == y, "{} vs {x}, {y}", at(0, 1));
+        assert_eq!(at(1, 2).to_bits(), (0.1_f64 + 0.2).to_bits());
+        assert_eq!(at(2, 1).to_bits(), (0.1_f64 + 0.2).to_bits());
+        assert_eq!((at(0, 0), at(2, 2)), (3.0, 7.0));
+    }
 }

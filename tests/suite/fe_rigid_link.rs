@@ -126,3 +126,40 @@ fn invalid_links_are_input_errors() {
         "constrained slave"
     );
 }
+
+// The assembled M, C and K of the default passage model (viaduct, track and a car on rigid
+// links) are exactly symmetric, entry for entry: the Cholesky reads one triangle and the fused
+// HHT right-hand side then stores only the upper one. Before `fe::sparse::symmetrised`, 32
+// entries of K (the car's rigid-link sums, added in different orders for (i, j) and (j, i))
+// differed by one ulp and the product ran on the full pattern.
+#[test]
+fn default_passage_matrices_are_exactly_symmetric() {
+    use railsafe::dynamics::direct::setup::{build_model, passage_of};
+    use railsafe::dynamics::hht::FusedMatrices;
+    use railsafe::dynamics::history::RunOptions;
+    let mut sc = railsafe::scenario::Scenario::builtin();
+    sc.structure.viaduct.spans = 1;
+    sc.train.cars = 1;
+    let model = build_model(&sc).unwrap();
+    let o = RunOptions {
+        speed_kmh: 300.0,
+        no_earthquake: true,
+        ..Default::default()
+    };
+    let p = passage_of(&sc, &o, &model).unwrap();
+    for (name, a) in [
+        ("M", &p.sys.mass),
+        ("C", &p.sys.damping),
+        ("K", &p.sys.stiffness),
+    ] {
+        let r = a.as_ref();
+        for j in 0..r.ncols() {
+            for (i, v) in r.row_idx_of_col(j).zip(r.val_of_col(j)) {
+                let t = r.get(j, i).copied();
+                assert_eq!(t.map(f64::to_bits), Some(v.to_bits()), "{name}[{i}, {j}]");
+            }
+        }
+    }
+    let f = FusedMatrices::new(&p.sys.mass, &p.sys.damping, &p.sys.stiffness);
+    assert!(f.is_symmetric());
+}

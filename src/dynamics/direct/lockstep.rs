@@ -77,7 +77,7 @@ struct Member<'a> {
 struct ChunkBuffers {
     rhs: Vec<f64>,
     y: Vec<f64>,
-    x3: Vec<[f64; 3]>,
+    x3: Vec<f64>,
     /// A zero state and load for the padding columns.
     zero: Option<(DynState, Vec<f64>)>,
     timers: StageTimers,
@@ -340,7 +340,6 @@ fn chunk_step(ms: &mut [&mut Member], buf: &mut ChunkBuffers, sh: &Shared, nv: u
     let (opa, al) = (c.one_plus_alpha, c.alpha);
     // 1. right-hand sides and the linear predictors
     let start = Instant::now();
-    buf.rhs.clear();
     buf.rhs.resize(n * kk, 0.0);
     for m in ms.iter_mut() {
         let t1 = m.state.t + c.dt;

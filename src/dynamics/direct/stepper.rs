@@ -315,9 +315,17 @@ impl Stepper {
 pub(crate) fn load_terms(c: &HhtCoefficients, rs: &[(&[f64], &DynState)], out: &mut [f64]) {
     let (opa, al, kk) = (c.one_plus_alpha, c.alpha, rs.len());
     let n = rs.first().map_or(0, |r| r.0.len());
-    for i in 0..n {
-        for (o, (f1, st)) in out[i * kk..(i + 1) * kk].iter_mut().zip(rs) {
-            *o = opa * f1[i] - al * st.f_ext[i] + al * st.g[i];
+    // node blocks that stay in cache, realisation by realisation inside a block: three
+    // sequential read streams at a time instead of 3K interleaved ones
+    const BLOCK: usize = 64;
+    for i0 in (0..n).step_by(BLOCK) {
+        let i1 = (i0 + BLOCK).min(n);
+        let blk = &mut out[i0 * kk..i1 * kk];
+        for (r, (f1, st)) in rs.iter().enumerate() {
+            let rows = f1[i0..i1].iter().zip(&st.f_ext[i0..i1]).zip(&st.g[i0..i1]);
+            for (row, ((f1, fe), g)) in blk.chunks_exact_mut(kk).zip(rows) {
+                row[r] = opa * f1 - al * fe + al * g;
+            }
         }
     }
 }

@@ -1,8 +1,10 @@
 //! The HHT right-hand side `M p + C q + s K u` (eqs. 4.75–4.76) in one pass over the union
 //! pattern of M, C and K: one index traversal and one scatter per entry instead of three. When the
-//! three matrices are exactly symmetric (the usual case) only the upper triangle is stored and each
-//! off-diagonal entry serves both of its rows, halving the memory traffic of this bandwidth-bound
-//! product.
+//! three matrices are exactly symmetric (as the FE assembly makes them, `fe::sparse::symmetrised`)
+//! only the upper triangle is stored and each off-diagonal entry serves both of its rows, halving
+//! the memory traffic of this bandwidth-bound product. Default viaduct with 8 cars (36 336
+//! equations): 128 846 stored entries instead of 221 356; one product 0.30 ms instead of
+//! 0.37–0.40 ms (best of three runs of 320 products on this 2-core machine).
 
 use faer::sparse::SparseColMat;
 
@@ -118,11 +120,21 @@ impl FusedMatrices {
     /// [`Self::apply_hht`] for K realisations in one pass over the matrices (issue 8):
     /// `y` is n × K node-major (`y[i·K + r]`), `states[r]` = (u, v, a) of realisation r, `x3` a
     /// work buffer. Each realisation's sums are those of `apply_hht`, in the same order.
+    ///
+    /// Layout of `x3`: per node j the K lanes of p, then of q, then of s·u
+    /// (`x3[(3j + c)·K + r]`), so that every entry of the matrices meets contiguous lanes. When K
+    /// is a multiple of 4 the lanes are processed as fixed 4-wide groups, compiled for AVX2 where
+    /// the CPU has it (separate multiplies and adds, no fused multiply-add: bit-identical to the
+    /// single product). Measured on the default viaduct (best of three runs of 40 products, per
+    /// realisation): 0.33 ms at K = 8 and 16 against 0.30 ms for one single product. The shared
+    /// matrix traffic is saved, but the K-lane rows of y and x (256 bytes per node at K = 8) leave
+    /// L2, which costs as much. The previous layout ((p, q, s·u) interleaved per lane, filled from
+    /// 3K interleaved streams) took 0.47–0.48 ms against 0.37–0.40 ms (non-symmetric storage).
     #[allow(clippy::too_many_arguments)]
     pub fn apply_hht_multi(
         &self,
         y: &mut [f64],
-        x3: &mut Vec<[f64; 3]>,
+        x3: &mut Vec<f64>,
         states: &[(&[f64], &[f64], &[f64])],
         wp: [f64; 3],
         wq: [f64; 3],
@@ -130,38 +142,92 @@ impl FusedMatrices {
     ) {
         let kk = states.len();
         let n = self.col_ptr.len() - 1;
-        x3.clear();
-        x3.resize(n * kk, [0.0; 3]);
-        // node-major fill: 3K read streams, contiguous writes
-        for j in 0..n {
-            for (x, (u, v, a)) in x3[j * kk..(j + 1) * kk].iter_mut().zip(states) {
-                *x = [
-                    wp[0] * u[j] + wp[1] * v[j] + wp[2] * a[j],
-                    wq[0] * u[j] + wq[1] * v[j] + wq[2] * a[j],
-                    s * u[j],
-                ];
+        // every element is written below: no clearing
+        x3.resize(3 * n * kk, 0.0);
+        // fill in node blocks that stay in cache, realisation by realisation inside a block, so
+        // that the reads are 3 sequential streams at a time (not 3K interleaved ones)
+        const BLOCK: usize = 64;
+        for j0 in (0..n).step_by(BLOCK) {
+            let j1 = (j0 + BLOCK).min(n);
+            let blk = &mut x3[3 * j0 * kk..3 * j1 * kk];
+            for (r, (u, v, a)) in states.iter().enumerate() {
+                let (u, v, a) = (&u[j0..j1], &v[j0..j1], &a[j0..j1]);
+                for (jl, row) in blk.chunks_exact_mut(3 * kk).enumerate() {
+                    let (uj, vj, aj) = (u[jl], v[jl], a[jl]);
+                    row[r] = wp[0] * uj + wp[1] * vj + wp[2] * aj;
+                    row[kk + r] = wq[0] * uj + wq[1] * vj + wq[2] * aj;
+                    row[2 * kk + r] = s * uj;
+                }
             }
         }
-        let mut acc = vec![0.0; kk];
+        if kk % 4 == 0 && kk > 0 {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has AVX2 (checked just above)
+                return unsafe { self.product_avx2(y, x3, kk) };
+            }
+            self.product_groups::<4>(
+                bytemuck::cast_slice_mut(y),
+                bytemuck::cast_slice(x3),
+                kk / 4,
+            );
+        } else {
+            self.product_groups::<1>(bytemuck::cast_slice_mut(y), bytemuck::cast_slice(x3), kk);
+        }
+    }
+
+    /// [`Self::product_groups`] with 4-wide groups compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn product_avx2(&self, y: &mut [f64], x3: &[f64], kk: usize) {
+        self.product_groups::<4>(
+            bytemuck::cast_slice_mut(y),
+            bytemuck::cast_slice(x3),
+            kk / 4,
+        );
+    }
+
+    /// The sparse pass of [`Self::apply_hht_multi`] on rows of `g` groups of W lanes: `y` has
+    /// `g` groups per node, `x` `3g` (p, q, s·u).
+    #[inline(always)]
+    fn product_groups<const W: usize>(&self, y: &mut [[f64; W]], x: &[[f64; W]], g: usize) {
+        let n = self.col_ptr.len() - 1;
+        let mut acc = vec![[0.0; W]; g];
         for j in 0..n {
-            acc.iter_mut().for_each(|a| *a = 0.0);
-            let xj = &x3[j * kk..(j + 1) * kk];
+            acc.iter_mut().for_each(|a| *a = [0.0; W]);
+            let xj = &x[3 * j * g..3 * (j + 1) * g];
+            let (pj, qj, sj) = (&xj[..g], &xj[g..2 * g], &xj[2 * g..]);
             let (lo, hi) = (self.col_ptr[j], self.col_ptr[j + 1]);
             for (&i, w) in self.row_idx[lo..hi].iter().zip(&self.val[lo..hi]) {
                 let i = i as usize;
-                for (yi, x) in y[i * kk..(i + 1) * kk].iter_mut().zip(xj) {
-                    *yi += w[0] * x[0] + w[1] * x[1] + w[2] * x[2];
+                let yi = &mut y[i * g..(i + 1) * g];
+                for (((yq, p), qq), ss) in yi.iter_mut().zip(pj).zip(qj).zip(sj) {
+                    for l in 0..W {
+                        yq[l] += w[0] * p[l] + w[1] * qq[l] + w[2] * ss[l];
+                    }
                 }
                 if self.symmetric && i != j {
-                    for (ac, x) in acc.iter_mut().zip(&x3[i * kk..(i + 1) * kk]) {
-                        *ac += w[0] * x[0] + w[1] * x[1] + w[2] * x[2];
+                    let xi = &x[3 * i * g..3 * (i + 1) * g];
+                    let (pi, qi, si) = (&xi[..g], &xi[g..2 * g], &xi[2 * g..]);
+                    for (((aq, p), qq), ss) in acc.iter_mut().zip(pi).zip(qi).zip(si) {
+                        for l in 0..W {
+                            aq[l] += w[0] * p[l] + w[1] * qq[l] + w[2] * ss[l];
+                        }
                     }
                 }
             }
-            for (yj, ac) in y[j * kk..(j + 1) * kk].iter_mut().zip(&acc) {
-                *yj += ac;
+            let yj = &mut y[j * g..(j + 1) * g];
+            for (yq, aq) in yj.iter_mut().zip(&acc) {
+                for l in 0..W {
+                    yq[l] += aq[l];
+                }
             }
         }
+    }
+
+    /// Stored entries (the upper triangle when symmetric).
+    pub fn stored_entries(&self) -> usize {
+        self.row_idx.len()
     }
 
     /// Whether only the upper triangle is stored (exactly symmetric M, C, K).
@@ -222,8 +288,15 @@ mod tests {
         ];
         let k = sparse(3, &k, "k").unwrap();
         let mut f = FusedMatrices::new(&m, &c, &k);
+        // 5 lanes: the one-lane path; 8: the 4-wide groups (AVX2 where the CPU has it)
+        for kk in [5, 8] {
+            batched_equals_single(&mut f, kk);
+        }
+    }
+
+    fn batched_equals_single(f: &mut FusedMatrices, kk: usize) {
         let (wp, wq, s) = ([1.5, -0.5, 2.0], [0.25, 1.0, -1.0], -0.1);
-        let vecs: Vec<[Vec<f64>; 3]> = (0..5)
+        let vecs: Vec<[Vec<f64>; 3]> = (0..kk)
             .map(|r| {
                 let x = |o: f64| {
                     (0..3)

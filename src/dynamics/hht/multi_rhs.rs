@@ -206,9 +206,17 @@ impl SimplicialFactor {
     /// The first columns of the batch `y` (factor ordering, `kk` columns) into `xs[j]` (original
     /// ordering), node by node (contiguous reads of `y`).
     pub fn gather_columns(&self, y: &[f64], kk: usize, xs: &mut [&mut [f64]]) {
-        for (k, &e) in self.perm_fwd.iter().enumerate() {
-            for (x, &v) in xs.iter_mut().zip(&y[k * kk..(k + 1) * kk]) {
-                x[e] = v;
+        // blocks of factor rows that stay in cache, one column at a time inside a block (one
+        // scattered write stream at a time instead of K)
+        const BLOCK: usize = 64;
+        for k0 in (0..self.n).step_by(BLOCK) {
+            let k1 = (k0 + BLOCK).min(self.n);
+            let perm = &self.perm_fwd[k0..k1];
+            let blk = &y[k0 * kk..k1 * kk];
+            for (j, x) in xs.iter_mut().enumerate() {
+                for (&e, row) in perm.iter().zip(blk.chunks_exact(kk)) {
+                    x[e] = row[j];
+                }
             }
         }
     }
