@@ -48,7 +48,12 @@ pub struct SolverConfig {
     pub newton_tolerance_m: f64,
     /// Maximum Newton iterations per step before the step is halved; default 30.
     pub max_iterations: usize,
-    /// How many times a failing step may be halved; default 4.
+    /// How many times a failing step may be halved (down to Δt/2^n); default 10. Why 10: in
+    /// online contact mode a flange climb under earthquake on the alert track can need Newton on
+    /// sub-steps below Δt/16; with 4 halvings 9 of 40 earthquake runs of the 300/350 km/h ×
+    /// T = 225/310 y × 5 offsets × 2 tracks grid failed, with 10 one did (the other runs, which
+    /// never needed a fifth halving, are identical bit for bit). A level is factorised only when a
+    /// step first needs it.
     pub max_cutbacks: usize,
     /// Track model: "viaduct" (default) or "rigid".
     pub track: TrackKind,
@@ -105,7 +110,7 @@ impl Default for SolverConfig {
             gamma: 0.6,
             newton_tolerance_m: 1e-10,
             max_iterations: 30,
-            max_cutbacks: 4,
+            max_cutbacks: 10,
             track: TrackKind::Viaduct,
             duration_s: None,
             contact_search: ContactSearch::Table,

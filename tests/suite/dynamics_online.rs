@@ -1,7 +1,8 @@
 //! Contact search mode `online` of the dynamics (issue 10): the wheel law from the online search
 //! (thesis §4.3.2, up to three points per wheel: tread, a second tread lobe, flange) against the table law (Appendix A), flange contact,
 //! two-point tread contact, a short passage in both modes, an earthquake passage into flange-root
-//! contact, and the `railsafe run` option.
+//! contact, a flange climb under earthquake that needs sub-steps below Δt/16, and the `railsafe run`
+//! option.
 
 use railsafe::contact::geometry::{ContactTable, ElasticMaterial};
 use railsafe::contact::mechanics::hertz::HertzConstants;
@@ -366,4 +367,54 @@ fn two_point_tread_contact_keeps_the_law_continuous() {
     assert!(single_step > 8e3, "{single_step}");
     assert!(law_step < 2e3, "{law_step}");
     assert!(two > 40, "{two}");
+}
+
+// Online mode, alert-limit track (Table 6.5 amplitudes), 350 km/h, PGA 1.42 m/s², offset 3 of 5,
+// one car: the right wheel of the third wheelset climbs its flange at t ≈ 7.75 s (Y/Q ≈ 2.6,
+// Q down to 8.6 kN). With at most 4 halvings of the step (the default until session 14) Newton
+// failed at t = 7.776 s on the rail under that wheel; with the default 10 the passage goes on,
+// through the impact, with its contact forces. Reference: the run completes and its flange
+// contact recovers (Q back above 50 % of the static 55 kN before t = 8 s).
+#[test]
+fn online_flange_climb_under_earthquake_needs_deeper_cutbacks_and_completes() {
+    use railsafe::excitation::config::Amplitude;
+    use railsafe::excitation::irregularity::TrackQuality;
+    use railsafe::model::vehicle::car::Side;
+    let mut s = Scenario::builtin();
+    s.train.cars = 1;
+    s.solver.duration_s = Some(8.0);
+    s.solver.contact_search = ContactSearch::Online;
+    s.excitation.irregularity.quality = TrackQuality::Alert;
+    s.excitation.irregularity.amplitude = Amplitude::ThesisTable65;
+    assert_eq!(s.solver.max_cutbacks, 10, "default");
+    let opt = RunOptions {
+        speed_kmh: 350.0,
+        pga_ms2: Some(1.42),
+        offset_index: 2,
+        offset_count: 5,
+        ..Default::default()
+    };
+    let r = simulate_full(&s, &opt, false).unwrap();
+    assert!(r.summary.failure.is_none(), "{:?}", r.summary.failure);
+    assert!(
+        r.summary.cutbacks > 0,
+        "the impact is resolved on sub-steps"
+    );
+    let h = &r.history;
+    let w = h
+        .wheels
+        .iter()
+        .find(|w| w.car == 1 && w.axle == 3 && w.side == Side::Right)
+        .expect("wheel w1.3R");
+    let (mut climb, mut recovered) = (false, false);
+    for (k, &t) in h.t.iter().enumerate() {
+        if (7.70..7.80).contains(&t) && w.q_n[k] < 15e3 && w.y_n[k] > 15e3 {
+            climb = true;
+        }
+        if climb && t > 7.78 && w.q_n[k] > 27.5e3 {
+            recovered = true;
+        }
+    }
+    assert!(climb, "the flange climb of w1.3R is in this run");
+    assert!(recovered, "the wheel is loaded again after the climb");
 }
