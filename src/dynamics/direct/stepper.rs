@@ -31,6 +31,7 @@ use super::coupling::{CoupledEval, TrainCoupling};
 use super::flexibility::{dense_flexibility, FlexCache};
 use super::newton::{solve as newton_solve, NewtonWork};
 use super::wheel_law::LawData;
+use crate::dynamics::hht::multi_rhs::NODE_BLOCK;
 use crate::dynamics::hht::structure_block::StructureBlock;
 use crate::dynamics::hht::{
     FusedMatrices, HhtCoefficients, HhtParams, LinearSystem, NewtonStats, StageTimers,
@@ -315,11 +316,9 @@ impl Stepper {
 pub(crate) fn load_terms(c: &HhtCoefficients, rs: &[(&[f64], &DynState)], out: &mut [f64]) {
     let (opa, al, kk) = (c.one_plus_alpha, c.alpha, rs.len());
     let n = rs.first().map_or(0, |r| r.0.len());
-    // node blocks that stay in cache, realisation by realisation inside a block: three
-    // sequential read streams at a time instead of 3K interleaved ones
-    const BLOCK: usize = 64;
-    for i0 in (0..n).step_by(BLOCK) {
-        let i1 = (i0 + BLOCK).min(n);
+    // realisation by realisation inside a block of nodes ([`NODE_BLOCK`])
+    for i0 in (0..n).step_by(NODE_BLOCK) {
+        let i1 = (i0 + NODE_BLOCK).min(n);
         let blk = &mut out[i0 * kk..i1 * kk];
         for (r, (f1, st)) in rs.iter().enumerate() {
             let rows = f1[i0..i1].iter().zip(&st.f_ext[i0..i1]).zip(&st.g[i0..i1]);

@@ -6,6 +6,7 @@
 //! equations): 128 846 stored entries instead of 221 356; one product 0.30 ms instead of
 //! 0.37–0.40 ms (best of three runs of 320 products on this 2-core machine).
 
+use super::multi_rhs::NODE_BLOCK;
 use faer::sparse::SparseColMat;
 
 /// M, C and K on their union pattern (CSC, three values per entry).
@@ -142,14 +143,14 @@ impl FusedMatrices {
     ) {
         let kk = states.len();
         let n = self.col_ptr.len() - 1;
-        // every element is written below: no clearing
-        x3.resize(3 * n * kk, 0.0);
-        // fill in node blocks that stay in cache, realisation by realisation inside a block, so
-        // that the reads are 3 sequential streams at a time (not 3K interleaved ones)
-        const BLOCK: usize = 64;
-        for j0 in (0..n).step_by(BLOCK) {
-            let j1 = (j0 + BLOCK).min(n);
-            let blk = &mut x3[3 * j0 * kk..3 * j1 * kk];
+        // (p, q, s·u) rows, then K lanes of the column accumulator; every element of the rows is
+        // written below (no clearing), the accumulator is zeroed per column
+        x3.resize(3 * n * kk + kk, 0.0);
+        let (rows, acc) = x3.split_at_mut(3 * n * kk);
+        // realisation by realisation inside a block of nodes ([`NODE_BLOCK`])
+        for j0 in (0..n).step_by(NODE_BLOCK) {
+            let j1 = (j0 + NODE_BLOCK).min(n);
+            let blk = &mut rows[3 * j0 * kk..3 * j1 * kk];
             for (r, (u, v, a)) in states.iter().enumerate() {
                 let (u, v, a) = (&u[j0..j1], &v[j0..j1], &a[j0..j1]);
                 for (jl, row) in blk.chunks_exact_mut(3 * kk).enumerate() {
@@ -164,35 +165,44 @@ impl FusedMatrices {
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has AVX2 (checked just above)
-                return unsafe { self.product_avx2(y, x3, kk) };
+                return unsafe { self.product_avx2(y, rows, acc) };
             }
             self.product_groups::<4>(
                 bytemuck::cast_slice_mut(y),
-                bytemuck::cast_slice(x3),
-                kk / 4,
+                bytemuck::cast_slice(rows),
+                bytemuck::cast_slice_mut(acc),
             );
         } else {
-            self.product_groups::<1>(bytemuck::cast_slice_mut(y), bytemuck::cast_slice(x3), kk);
+            self.product_groups::<1>(
+                bytemuck::cast_slice_mut(y),
+                bytemuck::cast_slice(rows),
+                bytemuck::cast_slice_mut(acc),
+            );
         }
     }
 
     /// [`Self::product_groups`] with 4-wide groups compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn product_avx2(&self, y: &mut [f64], x3: &[f64], kk: usize) {
+    unsafe fn product_avx2(&self, y: &mut [f64], x: &[f64], acc: &mut [f64]) {
         self.product_groups::<4>(
             bytemuck::cast_slice_mut(y),
-            bytemuck::cast_slice(x3),
-            kk / 4,
+            bytemuck::cast_slice(x),
+            bytemuck::cast_slice_mut(acc),
         );
     }
 
-    /// The sparse pass of [`Self::apply_hht_multi`] on rows of `g` groups of W lanes: `y` has
-    /// `g` groups per node, `x` `3g` (p, q, s·u).
+    /// The sparse pass of [`Self::apply_hht_multi`] on rows of `g` groups of W lanes (`g` = the
+    /// length of the accumulator `acc`): `y` has `g` groups per node, `x` `3g` (p, q, s·u).
     #[inline(always)]
-    fn product_groups<const W: usize>(&self, y: &mut [[f64; W]], x: &[[f64; W]], g: usize) {
+    fn product_groups<const W: usize>(
+        &self,
+        y: &mut [[f64; W]],
+        x: &[[f64; W]],
+        acc: &mut [[f64; W]],
+    ) {
         let n = self.col_ptr.len() - 1;
-        let mut acc = vec![[0.0; W]; g];
+        let g = acc.len();
         for j in 0..n {
             acc.iter_mut().for_each(|a| *a = [0.0; W]);
             let xj = &x[3 * j * g..3 * (j + 1) * g];
@@ -217,17 +227,12 @@ impl FusedMatrices {
                 }
             }
             let yj = &mut y[j * g..(j + 1) * g];
-            for (yq, aq) in yj.iter_mut().zip(&acc) {
+            for (yq, aq) in yj.iter_mut().zip(acc.iter()) {
                 for l in 0..W {
                     yq[l] += aq[l];
                 }
             }
         }
-    }
-
-    /// Stored entries (the upper triangle when symmetric).
-    pub fn stored_entries(&self) -> usize {
-        self.row_idx.len()
     }
 
     /// Whether only the upper triangle is stored (exactly symmetric M, C, K).

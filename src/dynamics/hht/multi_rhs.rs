@@ -19,6 +19,11 @@ use super::sparse_rhs::{closure_of, SimplicialFactor};
 /// Columns per fixed-width group of the wide solves (a batch is padded to a multiple).
 pub(crate) const LANES: usize = 4;
 
+/// Nodes per block of the batch layout changes (state vectors → n × K node-major buffers and
+/// back): a block of K-lane rows stays in cache while the K realisations are read or written one
+/// at a time, so each pass has one or three sequential streams instead of K or 3K interleaved.
+pub(crate) const NODE_BLOCK: usize = 64;
+
 /// Direction of a triangular sweep of the wide solves.
 #[derive(Clone, Copy)]
 enum Sweep {
@@ -206,11 +211,9 @@ impl SimplicialFactor {
     /// The first columns of the batch `y` (factor ordering, `kk` columns) into `xs[j]` (original
     /// ordering), node by node (contiguous reads of `y`).
     pub fn gather_columns(&self, y: &[f64], kk: usize, xs: &mut [&mut [f64]]) {
-        // blocks of factor rows that stay in cache, one column at a time inside a block (one
-        // scattered write stream at a time instead of K)
-        const BLOCK: usize = 64;
-        for k0 in (0..self.n).step_by(BLOCK) {
-            let k1 = (k0 + BLOCK).min(self.n);
+        // one column at a time inside a block of factor rows ([`NODE_BLOCK`])
+        for k0 in (0..self.n).step_by(NODE_BLOCK) {
+            let k1 = (k0 + NODE_BLOCK).min(self.n);
             let perm = &self.perm_fwd[k0..k1];
             let blk = &y[k0 * kk..k1 * kk];
             for (j, x) in xs.iter_mut().enumerate() {
