@@ -48,9 +48,19 @@ impl PassageArgs {
             Some(p) => Scenario::load(p)?,
             None => Scenario::builtin(),
         };
-        sc.train.cars = self.cars.max(1);
+        if self.cars == 0 {
+            return Err(Error::input("<cli>", "--cars", "expected at least one car"));
+        }
+        sc.train.cars = self.cars;
         if let Some(n) = self.spans {
-            sc.structure.viaduct.spans = n.max(1);
+            if n == 0 {
+                return Err(Error::input(
+                    "<cli>",
+                    "--spans",
+                    "expected at least one span",
+                ));
+            }
+            sc.structure.viaduct.spans = n;
         }
         if !seismic {
             sc.excitation.seismic.enabled = false;

@@ -107,6 +107,20 @@ pub fn fastsim_options(grid: &str, bound: &str) -> Result<FastsimOptions> {
     Ok(FastsimOptions { nx, ny, bound })
 }
 
+/// `--exact-grid`-like flag value: N elements per direction of the exact solver's potential
+/// contact grid, 2 ≤ N ≤ 400 (an input error otherwise, not a silent clamp).
+pub fn exact_grid_arg(n: usize, flag: &str) -> Result<usize> {
+    if (2..=400).contains(&n) {
+        Ok(n)
+    } else {
+        Err(Error::input(
+            "<cli>",
+            flag,
+            format!("expected 2 ≤ N ≤ 400 elements per direction, got {n}"),
+        ))
+    }
+}
+
 fn positive(v: f64, flag: &str, what: &str) -> Result<f64> {
     if v > 0.0 && v.is_finite() {
         Ok(v)
@@ -123,7 +137,10 @@ pub fn run(args: Args) -> Result<()> {
     let opts = ModelOptions {
         fastsim: fastsim_options(&args.fastsim_grid, &args.bound)?,
         table: args.table.clone(),
-        exact: crate::contact::exact::ExactParams::square(args.exact_grid.clamp(2, 400)),
+        exact: crate::contact::exact::ExactParams::square(exact_grid_arg(
+            args.exact_grid,
+            "--exact-grid",
+        )?),
     };
     if !(0.0..=0.5).contains(&args.nu) {
         return Err(Error::input(

@@ -1,5 +1,5 @@
 //! `railsafe creep-table build|info`: generate (resumably, in parallel) and inspect creep-force tables.
-use crate::cli::creep::fastsim_options;
+use crate::cli::creep::{exact_grid_arg, fastsim_options};
 use crate::contact::exact::book::{BookGrids, ExactBook};
 use crate::contact::mechanics::registry::{table_generator, ModelOptions};
 use crate::contact::mechanics::table::build::{
@@ -95,7 +95,10 @@ fn build(b: BuildArgs) -> Result<()> {
     let opts = ModelOptions {
         fastsim: fastsim_options(&b.fastsim_grid, &b.bound)?,
         table: None,
-        exact: crate::contact::exact::ExactParams::square(b.exact_grid.clamp(2, 400)),
+        exact: crate::contact::exact::ExactParams::square(exact_grid_arg(
+            b.exact_grid,
+            "--exact-grid",
+        )?),
     };
     let model = table_generator(&b.method, &opts)?;
     if let Some(dir) = b.out.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -129,19 +132,8 @@ fn build(b: BuildArgs) -> Result<()> {
 
 /// The exact generator's grids from `--exact-grid`, `--exact-coarse-grid`, `--exact-coarse-from`.
 fn exact_book_grids(b: &BuildArgs) -> Result<BookGrids> {
-    let check = |n: usize, flag: &str| {
-        if (2..=400).contains(&n) {
-            Ok(n)
-        } else {
-            Err(Error::input(
-                "<cli>",
-                flag,
-                format!("expected 2 ≤ N ≤ 400 elements per direction, got {n}"),
-            ))
-        }
-    };
-    let base = check(b.exact_grid, "--exact-grid")?;
-    let coarse = check(b.exact_coarse_grid.unwrap_or(base), "--exact-coarse-grid")?;
+    let base = exact_grid_arg(b.exact_grid, "--exact-grid")?;
+    let coarse = exact_grid_arg(b.exact_coarse_grid.unwrap_or(base), "--exact-coarse-grid")?;
     if !(b.exact_coarse_from > 0.0) {
         return Err(Error::input(
             "<cli>",

@@ -31,6 +31,11 @@ pub enum TrackKind {
     Rigid,
 }
 
+/// Largest accepted `[solver] max_cutbacks`: Δt/2^20 is 4 ns at the default 4 ms. A step that
+/// still fails there does not fail for its size, and each further halving can double the work of
+/// a failing step (two sub-steps per level), so a larger value only delays the report.
+pub const MAX_CUTBACKS_LIMIT: usize = 20;
+
 /// Solver settings. Every field has a default (the thesis' values of §6.7.1 where it gives them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -54,6 +59,7 @@ pub struct SolverConfig {
     /// T = 225/310 y × 5 offsets × 2 tracks grid failed, with 10 one did (the other runs, which
     /// never needed a fifth halving, are identical bit for bit). A level is factorised only when a
     /// step first needs it.
+    /// At most [`MAX_CUTBACKS_LIMIT`].
     pub max_cutbacks: usize,
     /// Track model: "viaduct" (default) or "rigid".
     pub track: TrackKind,
@@ -167,10 +173,21 @@ impl SolverConfig {
                 return bad("duration_s", format!("{d}: expected a positive duration"));
             }
         }
-        if self.output_every == 0 || self.max_iterations == 0 {
+        for (k, v) in [
+            ("output_every", self.output_every),
+            ("max_iterations", self.max_iterations),
+        ] {
+            if v == 0 {
+                return bad(k, format!("{v}: expected an integer ≥ 1"));
+            }
+        }
+        if self.max_cutbacks > MAX_CUTBACKS_LIMIT {
             return bad(
-                "output_every",
-                "output_every and max_iterations must be ≥ 1".into(),
+                "max_cutbacks",
+                format!(
+                    "{}: expected at most {MAX_CUTBACKS_LIMIT} halvings (Δt/2^{MAX_CUTBACKS_LIMIT})",
+                    self.max_cutbacks
+                ),
             );
         }
         self.hht().validate().map_err(|e| match e {

@@ -201,3 +201,22 @@ fn exact_traction_plot_and_small_exact_book() {
     assert!(exact[7] < -0.5, "partial slip expected: {exact:?}");
     assert!((table[7] - exact[7]).abs() < 1e-6 && (table[8] - exact[8]).abs() < 1e-6);
 }
+
+// `--exact-grid` outside 2 ≤ N ≤ 400 is an input error naming the flag (it used to be clamped
+// silently, so `--exact-grid 0` printed the 2 × 2 grid's forces as if they were asked for).
+#[test]
+fn exact_grid_out_of_range_is_an_input_error() {
+    for n in ["0", "1", "401"] {
+        let o = railsafe()
+            .args(["creep", "--model", "exact", "--ab", "1", "--xi", "0.001"])
+            .args(["--exact-grid", n, "--out", "/nonexistent/never-written.csv"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{n}: {err}");
+        assert!(
+            err.contains("--exact-grid") && err.contains("got"),
+            "{n}: {err}"
+        );
+    }
+}

@@ -156,6 +156,33 @@ fn negative_speed_is_an_input_error() {
     assert_eq!(e.exit_code(), 2, "{e}");
 }
 
+// `railsafe run` refuses a time-offset index outside 0..count and a zero count (they used to be
+// clamped silently to the last offset and to one offset), naming the flag, before any model work.
+#[test]
+fn out_of_range_time_offset_is_a_cli_input_error() {
+    for (args, flag) in [
+        (&["--offset-index", "5"][..], "--offset-index"),
+        (
+            &["--offset-index", "9", "--offset-count", "3"][..],
+            "--offset-index",
+        ),
+        (&["--offset-count", "0"][..], "--offset-count"),
+    ] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_railsafe"))
+            .args(["run", "scenarios/alverca-shinkansen.toml", "--quiet"])
+            .args(["--out", "/nonexistent/never-written"])
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(flag) && err.contains("expected"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
 // A second run of the same model and Δt takes the rail columns from the pool: no new sparse
 // solves, and the same histories as the first run.
 #[test]

@@ -637,6 +637,13 @@ fn cli_fragility_merge_and_bench_kernels() {
         refit.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
+    // zero cars or spans are refused (they used to be raised to one silently)
+    for flag in ["--cars", "--spans"] {
+        let o = run(&["bench", "step", flag, "0", "--duration-s", "0.01"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag}: {err}");
+        assert!(err.contains(flag), "{flag}: {err}");
+    }
     let json = tmp.path().join("k.json");
     let o = run(&[
         "bench",

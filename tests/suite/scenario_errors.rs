@@ -197,3 +197,29 @@ fn table_elastic_approach_must_be_a_non_negative_length() {
         Scenario::parse(ok, "ok.toml").unwrap();
     }
 }
+
+// `[solver]` counts: a zero `max_iterations` names its own key (it used to be reported as
+// `output_every`), and `max_cutbacks` above its limit (each level doubles a failing step's work)
+// is refused; the limit itself is accepted.
+#[test]
+fn solver_counts_name_their_key_and_cutbacks_are_bounded() {
+    assert_names(
+        "[solver]\nmax_iterations = 0\n",
+        "solver.max_iterations",
+        None,
+        "expected an integer ≥ 1",
+    );
+    assert_names(
+        "[solver]\noutput_every = 0\n",
+        "solver.output_every",
+        None,
+        "expected an integer ≥ 1",
+    );
+    assert_names(
+        "[solver]\nmax_cutbacks = 21\n",
+        "solver.max_cutbacks",
+        None,
+        "expected at most 20 halvings",
+    );
+    Scenario::parse("[solver]\nmax_cutbacks = 20\n", "ok.toml").unwrap();
+}
