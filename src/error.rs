@@ -70,8 +70,16 @@ impl Error {
             message: message.into(),
         }
     }
-    /// I/O error on a path.
+    /// I/O error on a path. A file that is not text where text was read (invalid UTF-8, e.g. a
+    /// binary file given as a profile or record) is bad input, so it becomes an [`Error::Input`].
     pub fn io(path: impl AsRef<std::path::Path>, source: std::io::Error) -> Self {
+        if source.kind() == std::io::ErrorKind::InvalidData {
+            return Error::input(
+                path.as_ref().display().to_string(),
+                "",
+                format!("expected a UTF-8 text file ({source})"),
+            );
+        }
         Error::Io {
             path: path.as_ref().display().to_string(),
             source,

@@ -94,6 +94,19 @@ fn cli_preset_writes_rows_and_bad_input_exits_2() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("/nonexistent/w.prw"));
+    // a binary file given as a profile is bad input too (exit 2), not an I/O failure
+    let bin = dir.path().join("w.bin");
+    std::fs::write(&bin, [0xff_u8, 0xfe, 0x00, 0x9c, 0x80]).unwrap();
+    let bad = Command::new(env!("CARGO_BIN_EXE_railsafe"))
+        .args(["geometry", "--wheel"])
+        .arg(&bin)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{err}");
+    assert!(err.contains("w.bin") && err.contains("UTF-8 text"), "{err}");
     let con = dir.path().join("c.csv");
     let st = Command::new(env!("CARGO_BIN_EXE_railsafe"))
         .args(["conicity", "--amplitude-mm", "1:3:1", "--out"])
