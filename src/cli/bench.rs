@@ -73,6 +73,13 @@ fn kernels(a: KernelsArgs) -> Result<()> {
             "expected at least 2 evaluations",
         ));
     }
+    if a.reps == 0 {
+        return Err(Error::input(
+            "command line",
+            "--reps",
+            "expected at least 1 timed repetition",
+        ));
+    }
     let mut rows: Vec<KernelBenchRecord> = Vec::new();
     if cpu {
         rows.extend(bench_kernels(

@@ -637,9 +637,19 @@ fn cli_fragility_merge_and_bench_kernels() {
         refit.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
-    // zero cars or spans are refused (they used to be raised to one silently)
-    for flag in ["--cars", "--spans"] {
-        let o = run(&["bench", "step", flag, "0", "--duration-s", "0.01"]);
+    // zero cars, spans or repetitions are refused (they used to be raised to one silently)
+    for (args, flag) in [
+        (
+            &["bench", "step", "--cars", "0", "--duration-s", "0.01"][..],
+            "--cars",
+        ),
+        (
+            &["bench", "step", "--spans", "0", "--duration-s", "0.01"][..],
+            "--spans",
+        ),
+        (&["bench", "kernels", "--reps", "0"][..], "--reps"),
+    ] {
+        let o = run(args);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{flag}: {err}");
         assert!(err.contains(flag), "{flag}: {err}");
