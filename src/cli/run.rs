@@ -80,25 +80,6 @@ pub fn run(a: Args) -> Result<()> {
         }
         scenario.train.cars = c;
     }
-    if a.offset_count == 0 {
-        return Err(Error::input(
-            "<cli>",
-            "--offset-count",
-            "expected at least one time-offset scenario",
-        ));
-    }
-    if a.offset_index >= a.offset_count {
-        return Err(Error::input(
-            "<cli>",
-            "--offset-index",
-            format!(
-                "expected an index from 0 to {} (--offset-count {}), got {}",
-                a.offset_count - 1,
-                a.offset_count,
-                a.offset_index
-            ),
-        ));
-    }
     match a.contact_search {
         Some(ContactSearchArg::Table) => scenario.solver.contact_search = ContactSearch::Table,
         Some(ContactSearchArg::Online) => scenario.solver.contact_search = ContactSearch::Online,

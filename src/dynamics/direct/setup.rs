@@ -160,8 +160,9 @@ pub struct PassageModel {
     dof_vehicle: usize,
 }
 
-/// Refuses a speed that is not a finite value ≥ 0.
-fn check_speed(options: &RunOptions) -> Result<f64> {
+/// Refuses a speed that is not a finite value ≥ 0 and a time offset outside 0..count (eq. 6.1);
+/// returns the speed [m/s].
+fn check_options(options: &RunOptions) -> Result<f64> {
     let speed = options.speed_kmh / 3.6;
     if !(speed.is_finite() && speed >= 0.0) {
         return Err(Error::input(
@@ -170,13 +171,32 @@ fn check_speed(options: &RunOptions) -> Result<f64> {
             format!("{}: expected a speed ≥ 0 km/h", options.speed_kmh),
         ));
     }
+    if options.offset_count == 0 {
+        return Err(Error::input(
+            "<cli>",
+            "--offset-count",
+            "expected at least one time-offset scenario",
+        ));
+    }
+    if options.offset_index >= options.offset_count {
+        return Err(Error::input(
+            "<cli>",
+            "--offset-index",
+            format!(
+                "expected an index from 0 to {} (--offset-count {}), got {}",
+                options.offset_count - 1,
+                options.offset_count,
+                options.offset_index
+            ),
+        ));
+    }
     Ok(speed)
 }
 
 /// Builds the passage of `scenario` with `options`.
 pub fn build(scenario: &Scenario, options: &RunOptions) -> Result<Passage> {
-    // a bad speed is refused before the model is assembled
-    check_speed(options)?;
+    // a bad speed or offset is refused before the model is assembled
+    check_options(options)?;
     passage_of(scenario, options, &build_model(scenario)?)
 }
 
@@ -326,7 +346,7 @@ pub fn passage_of(
     let s = scenario;
     let sol = &s.solver;
     let params = &model.params;
-    let speed = check_speed(options)?;
+    let speed = check_options(options)?;
     let base = Path::new(&s.source_name)
         .parent()
         .map(Path::to_path_buf)
@@ -362,9 +382,9 @@ pub fn passage_of(
     if let Some(r) = &record {
         if speed > 0.0 {
             let (te, tv) = (r.duration(), length / speed);
-            let nn = options.offset_count.max(1);
+            let nn = options.offset_count; // index < count ≥ 1 (check_options)
             let frac = if nn > 1 {
-                options.offset_index.min(nn - 1) as f64 / (nn - 1) as f64
+                options.offset_index as f64 / (nn - 1) as f64
             } else {
                 0.0
             };
